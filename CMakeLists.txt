@@ -1,0 +1,32 @@
+# auv-nn-firmware: adaptive two-layer NN trajectory-tracking controller firmware for underwater vehicles.
+# Targets: auv_core (OS-free control core), auv_config (TOML loader, host/firmware start-up only),
+# auv_protocol (OS-free CAN codec), HAL backends, the plant simulator and the tests/benchmarks.
+cmake_minimum_required(VERSION 3.25)
+project(auv_nn_firmware VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(AUV_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(AUV_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(AUV_CORE_ONLY "Build only the OS-free core (bare-metal / cross check)" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/toolchain")
+include(AuvWarnings)
+include(AuvLibrary)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_library(auv_hal_headers INTERFACE)
+target_include_directories(auv_hal_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+add_subdirectory(firmware)
+if(NOT AUV_CORE_ONLY)
+  add_subdirectory(hal)
+  add_subdirectory(sim_host)
+  if(AUV_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+  endif()
+endif()

@@ -1,0 +1,44 @@
+# The README's two commands. Both install what is missing from Debian's packages (idempotent, a no-op
+# when all is there), configure, build and run. Everything else is plain CMake presets.
+#   make test   — the whole CTest suite (unit, closed loop, HIL over vcan; CI runs this)
+#   make demo   — the paper's experiment: closed loop on the NPS AUV, metrics table and plots
+#   make bench  — Google Benchmark programs and the jitter benchmark (not part of make test)
+PRESET ?= release
+JOBS ?= $(shell nproc)
+BUILD_DIR := build/$(PRESET)
+
+# Debian 12 packages the build, the tests and the demo need.
+DEB_PACKAGES := cmake ninja-build g++ make pkg-config \
+  libeigen3-dev libtomlplusplus-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev \
+  python3 python3-matplotlib python3-numpy \
+  can-utils iproute2 kmod user-mode-linux
+
+.PHONY: deps configure build test demo bench clean
+
+deps:
+	@missing=""; for p in $(DEB_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "installing:$$missing"; \
+	  if [ "$$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi; \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing; \
+	fi
+
+configure: deps
+	cmake --preset $(PRESET) >/dev/null
+
+build: configure
+	cmake --build --preset $(PRESET) -j $(JOBS)
+
+test: build
+	ctest --preset $(PRESET) -j $(JOBS)
+
+demo: build
+	./sim_host/scripts/demo.sh $(BUILD_DIR)
+
+bench: build
+	./tests/bench/run.sh $(BUILD_DIR)
+
+clean:
+	rm -rf build

@@ -1,0 +1,27 @@
+// Kinematics.hpp — Fossen's 6-DOF kinematics for ZYX Euler angles in NED: η̇ = J(η) ν,
+// J = blockdiag(R_zyx(φ,θ,ψ), T_zyx(φ,θ)) (Fossen 2021 §2.2, MSS eulerang/Rzyx/Tzyx), plus angle wrapping.
+#pragma once
+
+#include "core/Types.hpp"
+
+namespace auv::core {
+
+using Matrix6J = Matrix6;
+
+/// Smallest |cos θ| used in T_zyx (θ = ±90° is the Euler singularity). [-]
+inline constexpr Scalar kMinCosPitch = 1e-6;
+
+/// Body → NED rotation R_zyx(φ, θ, ψ). Angles [rad]. O(1).
+[[nodiscard]] Matrix3 rotationZyx(Scalar roll_rad, Scalar pitch_rad, Scalar yaw_rad);
+
+/// Angular-velocity transform T_zyx(φ, θ): [φ̇ θ̇ ψ̇]ᵀ = T ω. |cos θ| is floored at kMinCosPitch
+/// (sign kept) so the result stays finite at the singularity. O(1).
+[[nodiscard]] Matrix3 eulerRateTransform(Scalar roll_rad, Scalar pitch_rad);
+
+/// J(η) with η = [x y z φ θ ψ] ([m], [rad]). O(1).
+[[nodiscard]] Matrix6J jacobian(const Vector6& eta);
+
+/// Wrap an angle to (−π, π]. Bounded: no loops. [rad]
+[[nodiscard]] Scalar wrapAngle(Scalar angle_rad);
+
+}  // namespace auv::core

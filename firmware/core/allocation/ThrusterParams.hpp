@@ -1,0 +1,39 @@
+// ThrusterParams.hpp — one thruster's geometry, limits and thrust curve, and a layout of up to
+// kMaxThrusters of them (SPEC §2.3). Geometry only: the solver lives in ControlAllocator.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "core/Types.hpp"
+
+namespace auv::core {
+
+enum class ThrustCurveKind : std::uint8_t {
+  kQuadratic,  //!< T = k_fwd·c|c| for c ≥ 0, k_rev·c|c| for c < 0 (propeller T = k|n|n, c = n/n_max)
+  kT200,       //!< Blue Robotics T200 polynomial, von Benzon et al. 2022 (reference/allocation.md)
+};
+
+struct ThrusterParams {
+  Vector3 position_m = Vector3::Zero();      //!< thruster location in the body frame (FRD, about CO) [m]
+  Vector3 direction = Vector3::UnitX();      //!< unit thrust direction for a positive command (body frame)
+  Scalar direction_sign = 1.0;               //!< +1 or −1: propeller handedness / wiring (MOT_n_DIRECTION)
+  Scalar max_forward_thrust_n = 0.0;         //!< thrust at command +1 [N], > 0
+  Scalar max_reverse_thrust_n = 0.0;         //!< |thrust| at command −1 [N], > 0 (asymmetric)
+  Scalar deadband_command = 0.0;             //!< |command| ≤ this gives no thrust [-], in [0, 1)
+  Scalar rate_limit_n_per_s = 0.0;           //!< max |dT/dt| [N/s]; 0 = unlimited
+  ThrustCurveKind curve = ThrustCurveKind::kQuadratic;
+};
+
+struct ThrusterLayout {
+  std::array<ThrusterParams, kMaxThrusters> thrusters{};
+  int count = 0;  //!< thrusters in use, 1 … kMaxThrusters
+};
+
+struct AllocationParams {
+  ThrusterVector weights = ThrusterVector::Ones();  //!< W of the weighted pseudo-inverse (cost Σ w_i f_i²)
+  int max_redistribution_iterations = kMaxThrusters;  //!< bound of the redistribution loop
+  Scalar dt_s = 0.001;                                //!< control period for the rate limit [s]
+};
+
+}  // namespace auv::core

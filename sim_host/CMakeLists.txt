@@ -1,0 +1,17 @@
+# sim_host/: plant models, thruster/ESC model, environment, the offline closed-loop runner and tools.
+auv_glob_library(auv_sim_models
+  SOURCE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/plant ${CMAKE_CURRENT_SOURCE_DIR}/thruster ${CMAKE_CURRENT_SOURCE_DIR}/env
+  INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/..
+  PUBLIC_LIBS auv_core)
+
+# One executable per file in sim_host/tools/ (e.g. auv_plant_eval.cpp → auv_plant_eval).
+file(GLOB AUV_SIM_TOOLS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)
+foreach(tool_src IN LISTS AUV_SIM_TOOLS)
+  get_filename_component(tool_name ${tool_src} NAME_WE)
+  add_executable(${tool_name} ${tool_src})
+  target_link_libraries(${tool_name} PRIVATE auv_sim_models auv_warnings)
+endforeach()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/offline/CMakeLists.txt)
+  add_subdirectory(offline)
+endif()

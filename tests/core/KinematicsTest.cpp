@@ -1,0 +1,70 @@
+// KinematicsTest.cpp — J(η) against Fossen's closed forms and a finite rotation; angle wrapping.
+#include "core/Kinematics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <numbers>
+
+namespace auv::core {
+namespace {
+
+constexpr Scalar kPi = std::numbers::pi_v<Scalar>;
+
+TEST(KinematicsTest, RotationIsOrthonormalWithUnitDeterminant) {
+  const Matrix3 r = rotationZyx(0.3, -0.4, 2.5);
+  EXPECT_LT((r.transpose() * r - Matrix3::Identity()).norm(), 1e-14);
+  EXPECT_NEAR(r.determinant(), 1.0, 1e-14);
+}
+
+TEST(KinematicsTest, RotationIsYawThenPitchThenRoll) {
+  const Scalar phi = 0.2;
+  const Scalar theta = -0.3;
+  const Scalar psi = 1.1;
+  const Matrix3 expected = (Eigen::AngleAxisd(psi, Vector3::UnitZ()) * Eigen::AngleAxisd(theta, Vector3::UnitY()) *
+                            Eigen::AngleAxisd(phi, Vector3::UnitX()))
+                               .toRotationMatrix();
+  EXPECT_LT((rotationZyx(phi, theta, psi) - expected).norm(), 1e-14);
+}
+
+TEST(KinematicsTest, EulerRateTransformMatchesFiniteRotation) {
+  // Rotate a small body-rate step ω·h and compare the Euler-angle change with T(φ,θ)·ω·h.
+  const Vector3 angles(0.25, 0.35, -0.8);
+  const Vector3 omega(0.3, -0.2, 0.5);
+  const Scalar h = 1e-6;
+  const Matrix3 r0 = rotationZyx(angles[0], angles[1], angles[2]);
+  const Matrix3 r1 = r0 * Eigen::AngleAxisd(omega.norm() * h, omega.normalized()).toRotationMatrix();
+  const Scalar theta1 = -std::asin(r1(2, 0));
+  const Scalar phi1 = std::atan2(r1(2, 1), r1(2, 2));
+  const Scalar psi1 = std::atan2(r1(1, 0), r1(0, 0));
+  const Vector3 rate_fd = (Vector3(phi1, theta1, psi1) - angles) / h;
+  const Vector3 rate = eulerRateTransform(angles[0], angles[1]) * omega;
+  EXPECT_LT((rate_fd - rate).norm(), 1e-5);
+}
+
+TEST(KinematicsTest, JacobianIsBlockDiagonal) {
+  Vector6 eta;
+  eta << 1.0, 2.0, 3.0, 0.1, 0.2, 0.3;
+  const Matrix6 j = jacobian(eta);
+  EXPECT_EQ((j.topRightCorner<3, 3>().norm()), 0.0);
+  EXPECT_EQ((j.bottomLeftCorner<3, 3>().norm()), 0.0);
+  EXPECT_DOUBLE_EQ(j(5, 4), std::sin(0.1) / std::cos(0.2));
+}
+
+TEST(KinematicsTest, EulerRateTransformStaysFiniteAtPitchSingularity) {
+  const Matrix3 t = eulerRateTransform(0.1, kPi / 2.0);
+  EXPECT_TRUE(t.allFinite());
+}
+
+TEST(KinematicsTest, WrapAngleRangeIsHalfOpen) {
+  EXPECT_DOUBLE_EQ(wrapAngle(kPi), kPi);
+  EXPECT_DOUBLE_EQ(wrapAngle(-kPi), kPi);
+  EXPECT_NEAR(wrapAngle(3.0 * kPi + 0.1), -kPi + 0.1, 1e-12);
+  EXPECT_NEAR(wrapAngle(-0.1 - 4.0 * kPi), -0.1, 1e-12);
+  EXPECT_NEAR(wrapAngle(kPi - 1e-3 - (-kPi + 1e-3)), -2e-3, 1e-12);  // error across ±π is short
+}
+
+}  // namespace
+}  // namespace auv::core
