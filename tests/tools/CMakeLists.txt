@@ -1,0 +1,35 @@
+# Build-level checks that are tests: the OS-free libraries stay OS-free.
+get_target_property(_core_libs auv_core INTERFACE_LINK_LIBRARIES)
+get_target_property(_proto_libs auv_protocol INTERFACE_LINK_LIBRARIES)
+if(NOT _core_libs)
+  set(_core_libs "")
+endif()
+if(NOT _proto_libs)
+  set(_proto_libs "")
+endif()
+# Private build-flag targets show up as $<LINK_ONLY:x>; pass them as plain text "private:x".
+foreach(v _core_libs _proto_libs)
+  string(REPLACE "$<LINK_ONLY:" "private:" ${v} "${${v}}")
+  string(REPLACE ">" "" ${v} "${${v}}")
+  string(REPLACE ";" " " ${v}_str "${${v}}")
+endforeach()
+add_test(NAME CoreIsolation
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_core_isolation.sh ${PROJECT_SOURCE_DIR} "${_core_libs_str}" "${_proto_libs_str}")
+set_tests_properties(CoreIsolation PROPERTIES LABELS unit)
+
+# The core compiles on its own with -ffreestanding-style restrictions: every core header stands alone
+# (includes what it uses) — one TU per header, compiled into an object library that links nothing but Eigen.
+file(GLOB_RECURSE _core_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/firmware/core/*.hpp)
+set(_tu_list)
+foreach(h IN LISTS _core_headers)
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/firmware ${h})
+  string(MAKE_C_IDENTIFIER ${rel} id)
+  set(tu ${CMAKE_CURRENT_BINARY_DIR}/selfcontained/${id}.cpp)
+  file(CONFIGURE OUTPUT ${tu} CONTENT "#include \"${rel}\"\n")
+  list(APPEND _tu_list ${tu})
+endforeach()
+if(_tu_list)
+  add_library(auv_core_headers_selfcontained OBJECT ${_tu_list})
+  target_include_directories(auv_core_headers_selfcontained PRIVATE ${PROJECT_SOURCE_DIR}/firmware)
+  target_link_libraries(auv_core_headers_selfcontained PRIVATE Eigen3::Eigen auv_warnings auv_embedded_flags)
+endif()
