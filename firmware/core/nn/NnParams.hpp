@@ -1,5 +1,6 @@
 // NnParams.hpp — sizes and configuration of the two-layer NN controller (SPEC §2.1; Kuljača et al. §4-5;
-// Lewis, Yesildirek & Liu 1996). Defaults are the paper's §5 values.
+// Lewis, Yesildirek & Liu 1996). Defaults are the paper's §5 values; where the paper is silent (Kz, Z_B,
+// input scaling, weight initialisation) the default is ours and the reason is written next to it.
 #pragma once
 
 #include <cstdint>
@@ -10,11 +11,20 @@ namespace auv::core {
 
 inline constexpr int kNnInputs = 5 * kDof;  //!< x = [η̇dᵀ η̈dᵀ ηdᵀ η̇ᵀ ηᵀ]ᵀ, paper eq. (30)
 inline constexpr int kNnHidden = 60;        //!< N_h, paper §5 ("N_w = 60")
+inline constexpr int kNnInputsBar = kNnInputs + 1;  //!< x̄ = [1; x], bias first
+inline constexpr int kNnHiddenBar = kNnHidden + 1;  //!< σ̄ = [1; σ], bias first
+
+/// Offsets of the five blocks of x (each kDof long), paper eq. (30).
+inline constexpr int kNnBlockEtaDDot = 0 * kDof;   //!< η̇d  [m/s, rad/s]
+inline constexpr int kNnBlockEtaDDdot = 1 * kDof;  //!< η̈d  [m/s², rad/s²]
+inline constexpr int kNnBlockEtaD = 2 * kDof;      //!< ηd   [m, rad]
+inline constexpr int kNnBlockEtaDot = 3 * kDof;    //!< η̇ = J(η)ν [m/s, rad/s]
+inline constexpr int kNnBlockEta = 4 * kDof;       //!< η    [m, rad]
 
 using NnInputVector = Eigen::Matrix<Scalar, kNnInputs, 1>;
-using NnInputBarVector = Eigen::Matrix<Scalar, kNnInputs + 1, 1>;   //!< x̄ = [1; x]
+using NnInputBarVector = Eigen::Matrix<Scalar, kNnInputsBar, 1>;   //!< x̄ = [1; x]
 using NnHiddenVector = Eigen::Matrix<Scalar, kNnHidden, 1>;
-using NnHiddenBarVector = Eigen::Matrix<Scalar, kNnHidden + 1, 1>;  //!< σ̄ = [1; σ]
+using NnHiddenBarVector = Eigen::Matrix<Scalar, kNnHiddenBar, 1>;  //!< σ̄ = [1; σ]
 using NnVMatrix = Eigen::Matrix<Scalar, kNnInputs + 1, kNnHidden>;  //!< V̂ 31×60
 using NnWMatrix = Eigen::Matrix<Scalar, kNnHidden + 1, kDof>;       //!< Ŵ 61×6
 
@@ -23,6 +33,21 @@ enum class ControllerMode : std::uint8_t {
   kPd,  //!< NN off: τ_η = Kv r only (same Kv, Λ) — the baseline
 };
 
+/// Default input scaling (ours, not the paper's). The paper feeds raw x; we scale every element so each
+/// block is O(1) for the NPS AUV II: positions are tens of metres → 0.1 /m (30 m → 3); angles stay below
+/// ~0.5 rad (yaw below π) → 1 /rad; speeds ~1 m/s, rates ~0.1 rad/s, accelerations ≤ ~0.5 m/s² → 1 s/m,
+/// 1 s²/m. Reason: z = V̂ᵀx̄ sums 31 terms; with raw positions (|x| ≈ 50 m in six entries) and V̂ ≈ ±0.5,
+/// |z| reaches tens, σ saturates, σ′ = σ(1−σ) → 0 and both the σ′ correction in Ŵ̇ and the whole V̂̇ law
+/// stop (the hidden layer no longer learns); V̂̇ ∝ x̄ also makes large inputs drive V̂ hardest. O(1).
+[[nodiscard]] inline NnInputVector defaultNnInputScale() {
+  constexpr Scalar kPositionScale = 0.1;  //!< [1/m]: tens of metres → O(1)
+  constexpr Scalar kUnitScale = 1.0;      //!< [s/m, 1/rad, …]: already O(1)
+  NnInputVector s = NnInputVector::Constant(kUnitScale);
+  s.segment<3>(kNnBlockEtaD).setConstant(kPositionScale);  // x, y, z of ηd; angles keep kUnitScale
+  s.segment<3>(kNnBlockEta).setConstant(kPositionScale);   // x, y, z of η
+  return s;
+}
+
 struct NnControllerParams {
   ControllerMode mode = ControllerMode::kNn;
   Vector6 kv = Vector6::Constant(220.0);     //!< diag(Kv), paper §5 [N s/m, N m s/rad]
@@ -30,14 +55,33 @@ struct NnControllerParams {
   Scalar f_gain = 545.0;                     //!< F = f·I (61×61), paper §5
   Scalar g_gain = 73.0;                      //!< G = g·I (31×31), paper §5
   Scalar kappa = 0.0005;                     //!< e-modification gain κ, paper §5 ("k")
-  Scalar kz = 0.0;                           //!< robustifying gain Kz — not in the paper; see NnController.hpp
-  Scalar z_bound = 0.0;                      //!< Z_B ≥ ‖Z‖_F of the ideal weights — not in the paper
-  NnInputVector input_scale = NnInputVector::Ones();  //!< x_i ← input_scale_i · x_i before the net
-  Scalar init_v_range = 0.0;                 //!< V̂(0) uniform in ±init_v_range (seeded)
-  Scalar init_w_range = 0.0;                 //!< Ŵ(0) uniform in ±init_w_range (seeded)
-  std::uint64_t seed = 1U;                   //!< PRNG seed for the weight initialisation
-  Scalar weight_norm_limit = 0.0;            //!< ‖Ẑ‖_F projection radius; 0 = off
-  Scalar dt_s = 0.001;                       //!< forward-Euler step of the tuning laws [s]
+
+  /// Robustifying gain Kz [N s/m per unit ‖Ẑ‖_F] — not in the paper (ours). The proof (eqs. 23-26) only
+  /// needs Kz > C₂, the unknown constant bounding the Taylor remainder; it cannot be computed, so the value
+  /// is chosen by scale: public Lewis-lab code uses 0.01–1 (Cremer's nn_controller.cpp: 0.05). The term
+  /// acts as extra derivative gain Kz(‖Ẑ‖_F + Z_B) on r, so it must stay a small fraction of Kv = 220:
+  /// with 0.05 it is 0.05·(‖Ẑ‖(0) ≈ 12 + 100) ≈ 5.6 (2.5 % of Kv) at start, 10 (4.5 %) at ‖Ẑ‖_F = Z_B,
+  /// and would only reach Kv/4 at ‖Ẑ‖_F ≈ 1000, where weights are far beyond the bound they model.
+  Scalar kz = 0.05;
+  /// Z_B, the assumed bound ‖Z‖_F < Z_B on the ideal weights (paper eq. 14) — not in the paper; 100 as in
+  /// every public implementation we know (matlab-ice, nn_controller.cpp). It enters only through the
+  /// robust gain above (and the proof's residual set), so Kz·Z_B = 5 N s/m is what matters in practice.
+  Scalar z_bound = 100.0;
+
+  NnInputVector input_scale = defaultNnInputScale();  //!< x_i ← input_scale_i · x_i before the net [1/unit]
+
+  /// V̂(0) uniform in ±init_v_range, seeded (ours). Zero Ŵ and zero V̂ together keep all hidden units
+  /// identical forever (their gradients are identical), so V̂ is randomised. 0.5 (not Lewis's ±0.01): the
+  /// bias row alone then spreads the units over σ ∈ (0.38, 0.62), so they differ from the first step, while
+  /// for O(1) scaled inputs std(z) ≈ 0.5·√(31/3) ≈ 1.6, well inside the non-saturated range |z| < 4.
+  Scalar init_v_range = 0.5;
+  /// Ŵ(0) uniform in ±init_w_range, seeded. Default 0: f̂ = Ŵᵀσ̄ = 0 at the first step, so switching the
+  /// controller on is bumpless (it starts as PD + robust term) and the output layer learns from there.
+  Scalar init_w_range = 0.0;
+  std::uint64_t seed = 1U;                   //!< PRNG (SplitMix64) seed for the weight initialisation
+  /// ‖Ẑ‖_F projection radius; 0 = off (default: the e-modification already bounds the weights, paper §4).
+  Scalar weight_norm_limit = 0.0;
+  Scalar dt_s = 0.001;                       //!< forward-Euler step of the tuning laws [s] (1 kHz loop)
 };
 
 }  // namespace auv::core

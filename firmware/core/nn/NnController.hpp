@@ -1,0 +1,95 @@
+// NnController.hpp — the paper's adaptive two-layer NN trajectory-tracking controller (Kuljača,
+// Gadewadikar & Horvat §4, with the printed typos corrected as in SPEC §2.1 and
+// shared/reference/nn-controller.md; tuning laws of Lewis, Yesildirek & Liu, IEEE TNN 7(2), 1996).
+//
+// One step, all earth-fixed unless noted (sizes: x̄ 31, σ̄ 61, V̂ 31×60, Ŵ 61×6, bias first):
+//   e  = ηd − η            (roll e₃ and yaw e₅ wrapped to (−π, π]; x, y, z and pitch are not)
+//   ė  = η̇d − J(η)ν,  r = ė + Λe
+//   x  = input_scale ⊙ [η̇d; η̈d; ηd; η̇; η]   (paper eq. 30),  x̄ = [1; x]
+//   z  = V̂ᵀx̄,  σ = 1/(1+e^(−z)),  σ̄ = [1; σ],  f̂ = Ŵᵀσ̄
+//   τ_η = f̂ + Kv r + Kz(‖Ẑ‖_F + Z_B) r,  ‖Ẑ‖_F² = ‖Ŵ‖_F² + ‖V̂‖_F²       (paper eqs. 15-16)
+//   τ  = J(η)ᵀ τ_η                                                         (body frame)
+// τ uses the weights of the previous step. Then one forward-Euler step of the tuning laws, both evaluated
+// at the previous weights (so the V̂ law sees the OLD Ŵ):
+//   Ŵ ← Ŵ + dt·(F σ̄ rᵀ − F σ̂′ z rᵀ − κ F ‖r‖ Ŵ)
+//   V̂ ← V̂ + dt·(G x̄ (σ̂′ᵀ Ŵ r)ᵀ − κ G ‖r‖ V̂)
+// with F = f·I, G = g·I and σ̂′ = [0-row; diag(σ(1−σ))] (61×60). σ̂′ is never formed: σ̂′z is
+// [0; σ′⊙z] and σ̂′ᵀŴr is σ′ ⊙ (rows 1..60 of Ŵ)·r. The bias row of Ŵ thus gets F·1·rᵀ and no σ′ term.
+// (The SPEC's "F σ̂ rᵀ" means σ̄, the only conformable reading with Ŵ 61×6.)
+//
+// PD mode: τ_η = Kv r, weights untouched, f̂ = 0.
+// Guards (never a NaN out): non-finite reference or measurement → kFaultNonFiniteInput; a non-finite τ
+// or non-finite weights after the update (detected through ‖Ŵ‖²+‖V̂‖², which is non-finite iff some
+// weight is non-finite or the weights are so large (> ~1e154) that their norm overflows) →
+// kFaultNonFiniteOutput, weights left at the last finite values. On either fault every vector of the
+// output is zero; w_norm and v_norm still report the (held) weights. Optional projection: if
+// weight_norm_limit > 0 and ‖Ẑ‖_F exceeds it after the update, Ŵ and V̂ are scaled by the same factor
+// onto the ball and kFaultWeightNorm (informational, output still valid) is set.
+//
+// Storage and cost. Two weight buffers (current + candidate, 2 × 2226 doubles = 35.6 KB) make "restore
+// the last finite weights" free: the update is written out of place into the candidate buffer and
+// committed by flipping an index. No heap, no exceptions, fixed loop bounds. reset() regenerates the
+// seeded weights from the PRNG instead of keeping a third copy.
+// Floating-point operations per NN-mode step (n̄ = 31, N_h = 60, N̄_h = 61, m = 6; a multiply-add = 2):
+//   forward  ≈ 2·n̄·N_h (z: 3 660) + 2·N̄_h·m (f̂: 726) + J(η), η̇ = Jν, Jᵀτ_η, errors, scaling, σ (~370)
+//            ≈ 4 750 flops + 60 exp + 6 sin/cos + 2 remainder + 1 sqrt
+//   update   ≈ 5·n̄·N_h (V̂ law 3/elem + its ‖·‖² 2/elem: 9 300) + 5·N̄_h·m (Ŵ: 1 830)
+//            + 2·N_h·m (Ŵr: 660) + σ′, σ′⊙z, prescaling (~410) ≈ 12 200 flops + 1 sqrt
+//   total    ≈ 17 000 flops per step → 17 MFLOP/s at 1 kHz. PD mode ≈ 250 flops + 6 sin/cos.
+// The weight norms for the robust term are accumulated inside the update loops and cached, so ‖Ẑ‖_F
+// costs nothing extra in the forward pass.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "core/Measurement.hpp"
+#include "core/Types.hpp"
+#include "core/nn/ControllerOutput.hpp"
+#include "core/nn/NnParams.hpp"
+#include "core/reference/ReferenceSample.hpp"
+
+namespace auv::core {
+
+class NnController {
+ public:
+  /// Initialised with the default (paper) parameters. O(N_h·n̄), no heap.
+  NnController();
+
+  /// Store params and seed the weights: V̂ (column-major, element (0,0) first) then Ŵ, each uniform in
+  /// ±init_v_range / ±init_w_range from SplitMix64(seed). Params are taken as given (the configuration
+  /// loader validates them; see paramsValid()). O(N_h·n̄ + N̄_h·m), no heap.
+  void init(const NnControllerParams& params);
+
+  /// One control step (see the file comment). Time: O(N_h·(n̄ + m)) — about 17 kflop, constant.
+  [[nodiscard]] ControllerOutput step(const ReferenceSample& ref, const Measurement& meas);
+
+  /// Weights back to the seeded initial values of the current params. O(N_h·n̄ + N̄_h·m).
+  void reset();
+
+  [[nodiscard]] const NnWMatrix& w() const;  //!< current Ŵ (61×6). O(1).
+  [[nodiscard]] const NnVMatrix& v() const;  //!< current V̂ (31×60). O(1).
+
+  /// Replace the weights (tests, warm start). Non-finite weights are rejected: the weights stay as they
+  /// were (the caller can compare w()/v()). No projection is applied here. O(N_h·n̄ + N̄_h·m).
+  void setWeights(const NnWMatrix& w, const NnVMatrix& v);
+
+  [[nodiscard]] const NnControllerParams& params() const;  //!< O(1)
+
+  /// True when every parameter is finite, gains, ranges and limits are ≥ 0 and dt_s > 0. O(n).
+  [[nodiscard]] static bool paramsValid(const NnControllerParams& params);
+
+ private:
+  /// Recompute the cached squared norms of the current weights. O(N_h·n̄).
+  void refreshNorms();
+
+  NnControllerParams params_{};
+  std::array<NnWMatrix, 2> w_{};  //!< [current, candidate], index by active_
+  std::array<NnVMatrix, 2> v_{};
+  std::size_t active_ = 0U;
+  Scalar w_sq_norm_ = 0.0;  //!< ‖Ŵ‖_F² of the current weights
+  Scalar v_sq_norm_ = 0.0;  //!< ‖V̂‖_F² of the current weights
+};
+
+}  // namespace auv::core
