@@ -1,0 +1,98 @@
+// SocketCanPort.hpp — hal::CanPort over Linux SocketCAN (CAN_RAW), SPEC §4.
+//
+// Contract per call (the tight path, called from the 1 kHz loop):
+//   send()    one non-blocking send(MSG_DONTWAIT). A full queue (ENOBUFS from the qdisc/driver, EAGAIN
+//             from the socket send buffer) drops the frame, counts tx_dropped and returns kWouldBlock —
+//             never a retry, never a wait. ENETDOWN/ENODEV/ENXIO mark the link down and return kError.
+//   receive() at most kMaxReadsPerReceive non-blocking recvmsg(); error frames met on the way update
+//             status() and are consumed; returns the first data frame, kWouldBlock, or kError (link down).
+//   While the link is down both return kError at once, without a system call.
+// Off the tight path (e.g. every loop iteration after write, or from a slower task in the same thread):
+//   poll(now_ns) checks the interface and re-opens the socket once it is up again, at most once per
+//   reconnect_interval_ns. It costs one ioctl per interval while the link is up.
+//
+// Receive timestamps: the kernel stamps frames on arrival with CLOCK_REALTIME (SO_TIMESTAMPNS). We
+// convert each one to CLOCK_MONOTONIC (hal::Clock's time base) by subtracting the realtime−monotonic
+// offset sampled in the same receive() call. The result is exact unless the realtime clock is stepped
+// between arrival and the read (an NTP slew changes it by ppm); it is clamped to never lie in the future.
+//
+// Local loopback stays on (kernel default): on vcan another process on the host sees our frames only
+// through it (rt-and-can.md §3). Our own frames are not received back (CAN_RAW_RECV_OWN_MSGS off).
+//
+// Not thread-safe: one thread owns the port (status() copies are cheap; hand them to telemetry).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "hal/CanPort.hpp"
+#include "hal/linux/SocketCanTypes.hpp"
+
+namespace auv::hal::linux_backend {
+
+class SocketCanPort final : public CanPort {
+ public:
+  /// Upper bound of recvmsg() calls in one receive(): error or RTR frames beyond it are left for the
+  /// next call, so a flood of error frames cannot stretch one tick.
+  static constexpr std::uint32_t kMaxReadsPerReceive = 16U;
+
+  /// Copies the configuration; does not touch the system. Call open() next.
+  explicit SocketCanPort(const SocketCanConfig& config);
+  ~SocketCanPort() override;
+  SocketCanPort(SocketCanPort&&) = delete;
+  SocketCanPort& operator=(SocketCanPort&&) = delete;
+
+  /// Opens and binds the socket (init time; not real-time). Failing is not final: poll() keeps trying.
+  [[nodiscard]] SocketCanOpenResult open();
+  /// Closes the socket; send/receive return kError and poll() stops reconnecting until open() again.
+  void close();
+
+  [[nodiscard]] IoResult send(const CanFrame& frame) override;
+  [[nodiscard]] IoResult receive(CanFrame& frame) override;
+  [[nodiscard]] CanPortStatus status() const override { return status_; }
+
+  /// Link supervision and reconnect (see the file comment). `now_ns` is monotonic time, used only for
+  /// rate limiting. Returns status().link_up afterwards.
+  bool poll(std::uint64_t now_ns);
+
+  /// Wait until a frame (or a socket error) is pending or timeout_ns has passed. Blocking: for lock-step
+  /// mode and tests, never for the free-running tight path. Returns true when something is pending.
+  [[nodiscard]] bool waitReadable(std::uint64_t timeout_ns) const;
+
+  [[nodiscard]] const SocketCanDiagnostics& diagnostics() const { return diagnostics_; }
+  /// Last open/reconnect outcome.
+  [[nodiscard]] SocketCanOpenResult lastOpenResult() const { return last_open_; }
+  /// File descriptor for epoll/poll-based waiting (-1 while closed). Do not read from it directly.
+  [[nodiscard]] int nativeHandle() const { return fd_; }
+
+ private:
+  SocketCanOpenResult openSocket();
+  void closeSocket();
+  void markLinkDown(int sys_errno);
+  void handleErrorFrame(std::uint32_t can_id, const std::uint8_t* data);
+
+  std::array<char, kInterfaceNameCapacity> name_{};
+  std::size_t name_length_ = 0U;
+  std::array<CanIdFilter, kMaxCanFilters> filters_{};
+  std::size_t filter_count_ = 0U;
+  bool filters_overflow_ = false;
+  bool enable_fd_ = true;
+  bool receive_error_frames_ = true;
+  std::uint64_t reconnect_interval_ns_ = kDefaultReconnectIntervalNs;
+  std::uint32_t rx_buffer_bytes_ = 0U;
+  std::uint32_t tx_buffer_bytes_ = 0U;
+
+  int fd_ = -1;
+  int ifindex_ = 0;
+  bool wanted_open_ = false;    //!< open() was called and close() was not: poll() may reconnect
+  bool ever_opened_ = false;    //!< a later successful open counts as a reconnect
+  bool attempted_ = false;      //!< last_attempt_ns_ is valid
+  std::uint64_t last_attempt_ns_ = 0U;
+  std::uint32_t last_drop_count_ = 0U;  //!< SO_RXQ_OVFL value last seen
+  CanPortStatus status_{};
+  SocketCanDiagnostics diagnostics_{};
+  SocketCanOpenResult last_open_{};
+};
+
+}  // namespace auv::hal::linux_backend
