@@ -10,8 +10,10 @@
 namespace auv::core {
 
 enum class ThrustCurveKind : std::uint8_t {
-  kQuadratic,  //!< T = k_fwd·c|c| for c ≥ 0, k_rev·c|c| for c < 0 (propeller T = k|n|n, c = n/n_max)
-  kT200,       //!< Blue Robotics T200 polynomial, von Benzon et al. 2022 (reference/allocation.md)
+  kQuadratic,  //!< T = k_fwd·s² for c > 0, −k_rev·s² for c < 0, s the deadband-rescaled |c|
+               //!< (propeller T = k|n|n, c = n/n_max); see ThrustCurve.cpp
+  kT200,       //!< Blue Robotics T200 polynomial, von Benzon et al. 2022 (reference/allocation.md),
+               //!< monotone envelope (saturates at its peak, s = 0.9717); see ThrustCurve.cpp
 };
 
 struct ThrusterParams {
@@ -34,6 +36,10 @@ struct AllocationParams {
   ThrusterVector weights = ThrusterVector::Ones();  //!< W of the weighted pseudo-inverse (cost Σ w_i f_i²)
   int max_redistribution_iterations = kMaxThrusters;  //!< bound of the redistribution loop
   Scalar dt_s = 0.001;                                //!< control period for the rate limit [s]
+  /// Lever arm that turns moments into forces for the wrench-direction metric (‖[F; M/L]‖): the angle
+  /// between requested and achieved wrench is measured on [X Y Z K/L M/L N/L]. 0 → the RMS distance of the
+  /// layout's thrusters from the origin (BlueROV2 Heavy §9.2: 0.230 m). [m]
+  Scalar characteristic_length_m = 0.0;
 };
 
 }  // namespace auv::core

@@ -1,0 +1,417 @@
+// ControlAllocator.cpp — weighted pseudo-inverse allocation with redistribution and exact
+// direction-preserving scaling. Algorithm of allocate(τ), every loop bounded, all storage fixed-size:
+//
+//  0. Box per thruster: [lo, hi] = [minThrust, maxThrust] ∩ [f_prev − rate·dt, f_prev + rate·dt]
+//     (rate 0 = no window); disabled thrusters [0, 0].
+//  1. Unconstrained: f_u = P τ, P = W^{-1/2}(B W^{-1/2})⁺ (= W⁻¹Bᵀ(BW⁻¹Bᵀ)⁻¹ at rank 6; the SVD form also
+//     gives the least-squares minimum-norm solution when failures drop the rank), precomputed at init and
+//     whenever the enabled set changes. τ_r = B f_u (= τ when τ is in the range of B).
+//     f_u inside the box → done (exact, the weighted minimum-norm optimum).
+//  2. Redistributed pseudo-inverse (RPI, ≤ max_redistribution_iterations ≤ kMaxThrusters passes): clamp
+//     every free thruster outside its box to the violated bound, remove it from the free set, re-solve the
+//     residual τ_r − B f_fixed with the weighted pseudo-inverse of the free columns (fixed 6×8 SVD), repeat.
+//     Result clamped to the box. If it meets τ_r (scaled residual ≤ 1e-9·max(1, ‖Sτ‖)) → done (exact).
+//  3. Exact maximal direction-preserving scaling (an LP, solved exactly): every f with B f = α τ_r is
+//     f = α f_u + N z, N a basis of null(B) over the enabled set (dimension k ≤ kMaxNullity = 2). Maximise
+//     α ∈ [0, 1] subject to lo ≤ α f_u + N z ≤ hi. In the (1 + k)-dimensional (α, z) space the optimum is a
+//     vertex; we enumerate all (1+k)-subsets of the ≤ 2·8 + 2 constraints (≤ C(18, 3) = 816 3×3 solves),
+//     keep the feasible vertex with the largest α (ties: smallest ‖z‖). α* = 1 means τ_r is attainable and
+//     this gives B f = τ_r exactly even where RPI failed; α* < 1 gives α*·τ_r, the longest wrench along τ_r
+//     the limits allow (what ArduPilot #34439 asks for). Infeasible (rate windows exclude every multiple of
+//     τ_r, e.g. α = 0) → no candidate.
+//  4. Choice (only when 2 did not meet τ): among {RPI result, scaled result (if any), plain clipping
+//     clamp(f_u)} take the smallest direction error (WrenchDirection metric, moments divided by the
+//     characteristic length), ties (≤ 1e-9 rad) broken by the smaller scaled residual. Clipping is a
+//     candidate, so the result is never worse than clipping by that metric; the scaled candidate has zero
+//     error whenever α* > 0, so it wins whenever clipping distorts.
+// Deadband: the thrust curve is continuous through the deadband (ThrustCurve.cpp), so every thrust in the
+// box has a command; nothing is dropped and `achieved` = B·thrust exactly. Non-finite τ → thrust pulled
+// towards 0 as fast as the rate window allows, kFaultNonFiniteInput.
+#include "core/allocation/ControlAllocator.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "core/allocation/ThrustCurve.hpp"
+#include "core/allocation/WrenchDirection.hpp"
+
+namespace auv::core {
+namespace {
+
+constexpr Scalar kResidualTolerance = 1e-9;   //!< wrench met: scaled residual ≤ this·max(1, ‖Sτ‖) [-]
+constexpr Scalar kTieToleranceRad = 1e-9;     //!< direction errors this close count as equal [rad]
+constexpr Scalar kVertexDetMin = 1e-10;       //!< |det| of normalised constraint rows below → skip [-]
+constexpr Scalar kVertexFeasTol = 1e-9;       //!< constraint slack allowed at a vertex (normalised) [N]
+constexpr Scalar kRowNormMin = 1e-12;         //!< constraint rows shorter than this are constant [-]
+constexpr int kLpVars = 3;                    //!< α plus up to kMaxNullity null-space coordinates
+constexpr int kMaxLpRows = 2 * kMaxThrusters + 2;
+
+using LpRow = Eigen::Matrix<Scalar, 1, kLpVars>;
+using Matrix8 = Eigen::Matrix<Scalar, kMaxThrusters, kMaxThrusters>;
+
+bool bit(ThrusterMask mask, int i) { return ((mask >> static_cast<unsigned>(i)) & 1U) != 0U; }
+
+ThrusterVector clampToBox(const ThrusterVector& f, const ThrusterVector& lo, const ThrusterVector& hi) {
+  return f.cwiseMax(lo).cwiseMin(hi);
+}
+
+/// Fixed storage for the constraints a·x ≤ b of the scaling LP, rows normalised to unit length.
+struct LpConstraints {
+  std::array<LpRow, kMaxLpRows> a{};
+  std::array<Scalar, kMaxLpRows> b{};
+  int rows = 0;
+  bool infeasible = false;
+
+  void add(const LpRow& row, Scalar rhs) {
+    const Scalar n = row.norm();
+    if (n <= kRowNormMin) {
+      if (rhs < -kVertexFeasTol) {
+        infeasible = true;  // 0 ≤ rhs violated whatever x is
+      }
+      return;
+    }
+    if (rows < kMaxLpRows) {
+      a[static_cast<std::size_t>(rows)] = row / n;
+      b[static_cast<std::size_t>(rows)] = rhs / n;
+      ++rows;
+    }
+  }
+
+  [[nodiscard]] bool satisfied(const Eigen::Matrix<Scalar, kLpVars, 1>& x) const {
+    for (int j = 0; j < rows; ++j) {
+      const auto idx = static_cast<std::size_t>(j);
+      if (a[idx].dot(x.transpose()) > b[idx] + kVertexFeasTol) {
+        return false;
+      }
+    }
+    return true;
+  }
+};
+
+}  // namespace
+
+bool ControlAllocator::init(const ThrusterLayout& layout, const AllocationParams& params) {
+  initialised_ = false;
+  if (!layoutValid(layout)) {
+    return false;
+  }
+  if (!std::isfinite(params.dt_s) || params.dt_s <= 0.0 || !std::isfinite(params.characteristic_length_m) ||
+      params.characteristic_length_m < 0.0) {
+    return false;
+  }
+  for (int i = 0; i < layout.count; ++i) {
+    const Scalar w = params.weights(i);
+    if (!std::isfinite(w) || w <= 0.0) {
+      return false;
+    }
+  }
+  layout_ = layout;
+  params_ = params;
+  b_ = buildEffectiveness(layout_);
+  enabled_ = firstThrustersMask(layout_.count);
+  if (effectivenessRank(b_, enabled_) < kDof) {
+    return false;
+  }
+  iterations_ = std::clamp(params.max_redistribution_iterations, 1, kMaxThrusters);
+  length_m_ = params.characteristic_length_m > 0.0 ? params.characteristic_length_m : rmsLeverArm(layout_);
+  if (!(length_m_ > 0.0)) {
+    length_m_ = 1.0;
+  }
+  inv_sqrt_w_.setOnes();
+  min_n_.setZero();
+  max_n_.setZero();
+  step_n_.setZero();
+  for (int i = 0; i < layout_.count; ++i) {
+    const ThrusterParams& t = layout_.thrusters[static_cast<std::size_t>(i)];
+    inv_sqrt_w_(i) = 1.0 / std::sqrt(params.weights(i));
+    min_n_(i) = minThrust(t);
+    max_n_(i) = maxThrust(t);
+    step_n_(i) = t.rate_limit_n_per_s * params.dt_s;
+  }
+  rebuild();
+  reset();
+  initialised_ = true;
+  return true;
+}
+
+void ControlAllocator::weightedPseudoInverse(ThrusterMask mask, PseudoInverse& pinv, int* rank) const {
+  EffectivenessMatrix bs = EffectivenessMatrix::Zero();  // B W^{-1/2} over the masked columns
+  for (int i = 0; i < kMaxThrusters; ++i) {
+    if (bit(mask, i)) {
+      bs.col(i) = b_.col(i) * inv_sqrt_w_(i);
+    }
+  }
+  const Eigen::JacobiSVD<EffectivenessMatrix> svd(bs, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Vector6 sv = svd.singularValues();
+  pinv.setZero();
+  int r = 0;
+  if (sv(0) > 0.0) {
+    for (int i = 0; i < kDof; ++i) {
+      if (sv(i) > kEffectivenessRankTolerance * sv(0)) {
+        pinv.noalias() += (svd.matrixV().col(i) / sv(i)) * svd.matrixU().col(i).transpose();
+        ++r;
+      }
+    }
+  }
+  pinv = inv_sqrt_w_.asDiagonal() * pinv;
+  if (rank != nullptr) {
+    *rank = r;
+  }
+}
+
+void ControlAllocator::rebuild() {
+  weightedPseudoInverse(enabled_, pinv_, &rank_);
+  // Null space of B over the enabled set, in the scaled variable y = W^{1/2} f:
+  // Π = E − W^{1/2} P B W^{-1/2} is the orthogonal projector onto it (E = diag(enabled)).
+  Matrix8 e = Matrix8::Zero();
+  for (int i = 0; i < kMaxThrusters; ++i) {
+    e(i, i) = bit(enabled_, i) ? 1.0 : 0.0;
+  }
+  const ThrusterVector sqrt_w = inv_sqrt_w_.cwiseInverse();
+  Matrix8 proj = e - sqrt_w.asDiagonal() * (pinv_ * b_) * inv_sqrt_w_.asDiagonal();
+  const Matrix8 sym = 0.5 * (proj + proj.transpose());
+  const Eigen::SelfAdjointEigenSolver<Matrix8> eig(sym);
+  null_basis_.setZero();
+  nullity_ = 0;
+  for (int i = kMaxThrusters - 1; i >= 0 && nullity_ < kMaxNullity; --i) {  // eigenvalues ascending
+    if (eig.eigenvalues()(i) > 0.5) {
+      null_basis_.col(nullity_) = inv_sqrt_w_.asDiagonal() * eig.eigenvectors().col(i);
+      ++nullity_;
+    }
+  }
+}
+
+void ControlAllocator::setThrusterEnabled(int index, bool enabled) {
+  if (!initialised_ || index < 0 || index >= layout_.count) {
+    return;
+  }
+  const ThrusterMask b = ThrusterMask{1U} << static_cast<unsigned>(index);
+  const ThrusterMask next = enabled ? (enabled_ | b) : (enabled_ & ~b);
+  if (next == enabled_) {
+    return;
+  }
+  enabled_ = next;
+  prev_n_(index) = 0.0;
+  rebuild();
+}
+
+bool ControlAllocator::thrusterEnabled(int index) const {
+  return initialised_ && index >= 0 && index < layout_.count && bit(enabled_, index);
+}
+
+int ControlAllocator::activeCount() const {
+  int n = 0;
+  for (int i = 0; i < kMaxThrusters; ++i) {
+    n += bit(enabled_, i) ? 1 : 0;
+  }
+  return n;
+}
+
+void ControlAllocator::reset() { prev_n_.setZero(); }
+
+ThrusterVector ControlAllocator::unconstrainedThrust(const Vector6& tau_body) const {
+  return pinv_ * tau_body;
+}
+
+void ControlAllocator::thrustBounds(ThrusterVector& lower_n, ThrusterVector& upper_n) const {
+  lower_n.setZero();
+  upper_n.setZero();
+  for (int i = 0; i < layout_.count; ++i) {
+    if (!bit(enabled_, i)) {
+      continue;
+    }
+    lower_n(i) = min_n_(i);
+    upper_n(i) = max_n_(i);
+    if (step_n_(i) > 0.0) {
+      lower_n(i) = std::max(lower_n(i), prev_n_(i) - step_n_(i));
+      upper_n(i) = std::min(upper_n(i), prev_n_(i) + step_n_(i));
+    }
+  }
+}
+
+Scalar ControlAllocator::residual(const Vector6& tau, const ThrusterVector& f) const {
+  const Vector6 err = b_ * f - tau;
+  return scaledWrenchNorm(err, length_m_);
+}
+
+ThrusterVector ControlAllocator::redistribute(const Vector6& tau, const ThrusterVector& f_u,
+                                              const ThrusterVector& lo, const ThrusterVector& hi) const {
+  ThrusterVector f = f_u;
+  ThrusterVector fixed = ThrusterVector::Zero();
+  ThrusterMask free = enabled_;
+  for (int it = 0; it < iterations_; ++it) {
+    bool violated = false;
+    for (int i = 0; i < kMaxThrusters; ++i) {
+      if (!bit(free, i)) {
+        continue;
+      }
+      if (f(i) > hi(i) || f(i) < lo(i)) {
+        fixed(i) = f(i) > hi(i) ? hi(i) : lo(i);
+        free &= ~(ThrusterMask{1U} << static_cast<unsigned>(i));
+        violated = true;
+      }
+    }
+    if (!violated) {
+      break;  // f = fixed entries + free solution, all inside the box
+    }
+    if (free == 0U) {
+      f = fixed;
+      break;
+    }
+    const Vector6 r = tau - b_ * fixed;
+    PseudoInverse p_free;
+    weightedPseudoInverse(free, p_free, nullptr);
+    f = fixed + p_free * r;  // rows of p_free outside the free set are zero
+  }
+  return clampToBox(f, lo, hi);
+}
+
+bool ControlAllocator::maxScale(const ThrusterVector& f_u, const ThrusterVector& lo, const ThrusterVector& hi,
+                                ThrusterVector& f_out) const {
+  const int m = 1 + nullity_;  // LP variables: α, z_0 … z_{k−1}
+  LpConstraints lp;
+  for (int i = 0; i < kMaxThrusters; ++i) {
+    if (!bit(enabled_, i)) {
+      continue;
+    }
+    LpRow row = LpRow::Zero();
+    row(0) = f_u(i);
+    for (int j = 0; j < nullity_; ++j) {
+      row(1 + j) = null_basis_(i, j);
+    }
+    lp.add(row, hi(i));
+    lp.add(-row, -lo(i));
+  }
+  lp.add(LpRow(1.0, 0.0, 0.0), 1.0);    // α ≤ 1
+  lp.add(LpRow(-1.0, 0.0, 0.0), 0.0);   // α ≥ 0
+  if (lp.infeasible) {
+    return false;
+  }
+  bool found = false;
+  Scalar best_alpha = 0.0;
+  Scalar best_z = 0.0;
+  Eigen::Matrix<Scalar, kLpVars, 1> best_x = Eigen::Matrix<Scalar, kLpVars, 1>::Zero();
+  std::array<int, kLpVars> idx{};
+  const auto try_vertex = [&]() {
+    Matrix3 a = Matrix3::Identity();  // unused variables (m < 3) pinned to 0 by identity rows
+    Vector3 rhs = Vector3::Zero();
+    for (int r = 0; r < m; ++r) {
+      const auto j = static_cast<std::size_t>(idx[static_cast<std::size_t>(r)]);
+      a.row(r) = lp.a[j];
+      rhs(r) = lp.b[j];
+    }
+    if (std::abs(a.determinant()) < kVertexDetMin) {
+      return;
+    }
+    const Vector3 x = a.partialPivLu().solve(rhs);
+    if (!x.allFinite() || !lp.satisfied(x)) {
+      return;
+    }
+    const Scalar z_norm = x.tail<2>().norm();
+    if (!found || x(0) > best_alpha + 1e-12 || (x(0) >= best_alpha - 1e-12 && z_norm < best_z)) {
+      found = true;
+      best_alpha = x(0);
+      best_z = z_norm;
+      best_x = x;
+    }
+  };
+  // All m-subsets of the rows; m ≤ 3 and rows ≤ 18 bound this at C(18, 3) = 816 solves.
+  for (int c0 = 0; c0 < lp.rows; ++c0) {
+    idx[0] = c0;
+    if (m == 1) {
+      try_vertex();
+      continue;
+    }
+    for (int c1 = c0 + 1; c1 < lp.rows; ++c1) {
+      idx[1] = c1;
+      if (m == 2) {
+        try_vertex();
+        continue;
+      }
+      for (int c2 = c1 + 1; c2 < lp.rows; ++c2) {
+        idx[2] = c2;
+        try_vertex();
+      }
+    }
+  }
+  if (!found) {
+    return false;
+  }
+  ThrusterVector f = std::clamp(best_x(0), 0.0, 1.0) * f_u;
+  for (int j = 0; j < nullity_; ++j) {
+    f += best_x(1 + j) * null_basis_.col(j);
+  }
+  f_out = clampToBox(f, lo, hi);
+  return true;
+}
+
+AllocationResult ControlAllocator::allocate(const Vector6& tau_body) {
+  AllocationResult res;
+  if (!initialised_) {
+    res.faults = kFaultNoThrusters;
+    return res;
+  }
+  ThrusterVector lo;
+  ThrusterVector hi;
+  thrustBounds(lo, hi);
+  ThrusterVector f = ThrusterVector::Zero();
+  const bool tau_finite = tau_body.allFinite();
+  const Vector6 tau = tau_finite ? tau_body : Vector6::Zero();
+  if (enabled_ == 0U) {
+    res.faults |= kFaultNoThrusters;
+  } else if (!tau_finite) {
+    res.faults |= kFaultNonFiniteInput;
+    f = clampToBox(ThrusterVector::Zero(), lo, hi);
+  } else {
+    const ThrusterVector f_u = pinv_ * tau;
+    const Vector6 tau_r = b_ * f_u;
+    const Scalar tol = kResidualTolerance * std::max(1.0, scaledWrenchNorm(tau, length_m_));
+    const bool inside = (f_u.array() >= lo.array()).all() && (f_u.array() <= hi.array()).all();
+    if (inside) {
+      f = f_u;
+    } else {
+      res.saturated = true;
+      const ThrusterVector f_rpi = redistribute(tau_r, f_u, lo, hi);
+      if (residual(tau_r, f_rpi) <= tol) {
+        f = f_rpi;
+      } else {
+        // Candidates: RPI, plain clipping, exact maximal scaling. Smallest direction error wins.
+        std::array<ThrusterVector, 3> cand{f_rpi, clampToBox(f_u, lo, hi), ThrusterVector::Zero()};
+        const int n_cand = maxScale(f_u, lo, hi, cand[2]) ? 3 : 2;
+        Scalar best_err = 0.0;
+        Scalar best_res = 0.0;
+        for (int c = 0; c < n_cand; ++c) {
+          const ThrusterVector& fc = cand[static_cast<std::size_t>(c)];
+          const Vector6 w = b_ * fc;
+          const Scalar err = wrenchDirectionErrorRad(tau, w, length_m_);
+          const Scalar rs = residual(tau, fc);
+          if (c == 0 || err < best_err - kTieToleranceRad ||
+              (err <= best_err + kTieToleranceRad && rs < best_res)) {
+            best_err = err;
+            best_res = rs;
+            f = fc;
+          }
+        }
+      }
+    }
+    f = clampToBox(f, lo, hi);  // no limit is ever exceeded, whatever path produced f
+    if (residual(tau, f) > tol) {
+      res.faults |= kFaultAllocationInfeasible;
+    }
+  }
+  prev_n_ = f;
+  res.thrust_n = f;
+  for (int i = 0; i < layout_.count; ++i) {
+    res.command(i) = bit(enabled_, i) ? thrustToCommand(layout_.thrusters[static_cast<std::size_t>(i)], f(i))
+                                      : 0.0;
+  }
+  res.achieved = b_ * f;
+  res.direction_error_rad = wrenchDirectionErrorRad(tau, res.achieved, length_m_);
+  return res;
+}
+
+}  // namespace auv::core

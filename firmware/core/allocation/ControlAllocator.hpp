@@ -1,0 +1,87 @@
+// ControlAllocator.hpp — the solver half of thruster allocation (SPEC §2.3): body wrench τ → per-thruster
+// thrust within asymmetric and rate limits → ESC commands. Geometry comes from ThrusterEffectiveness,
+// curves from ThrustCurve. Fixed-size, no heap, bounded loops; the algorithm is described in the .cpp.
+#pragma once
+
+#include <cstdint>
+
+#include "core/Types.hpp"
+#include "core/allocation/AllocationResult.hpp"
+#include "core/allocation/ThrusterEffectiveness.hpp"
+#include "core/allocation/ThrusterParams.hpp"
+
+namespace auv::core {
+
+/// Largest null-space dimension of a rank-6 layout: kMaxThrusters − kDof (disabling thrusters never raises
+/// it, since each removed column lowers the rank by at most one).
+inline constexpr int kMaxNullity = kMaxThrusters - kDof;
+static_assert(kMaxNullity >= 0 && kMaxNullity <= 2,
+              "the exact scaling stage enumerates vertices in at most 1 + 2 dimensions");
+
+class ControlAllocator {
+ public:
+  using PseudoInverse = Eigen::Matrix<Scalar, kMaxThrusters, kDof>;
+  using NullBasis = Eigen::Matrix<Scalar, kMaxThrusters, kMaxNullity == 0 ? 1 : kMaxNullity>;
+
+  /// Validates layout (layoutValid) and params (weights finite > 0, dt > 0, characteristic length ≥ 0),
+  /// builds B, enables all thrusters, clears the rate memory. false (allocator unusable) if anything is
+  /// invalid or rank(B) < 6. Not real-time (fixed-size SVD/eigen decompositions, still no heap).
+  [[nodiscard]] bool init(const ThrusterLayout& layout, const AllocationParams& params);
+
+  /// One tick: bounded, no heap. Never exceeds [minThrust, maxThrust] nor the rate window.
+  [[nodiscard]] AllocationResult allocate(const Vector6& tau_body);
+
+  /// Run-time failure handling: rebuilds the pseudo-inverse and null basis for the new enabled set in
+  /// fixed storage (no heap). A disabled thruster gets thrust 0 and command 0 at once (rate limit not
+  /// applied to a failed unit) and restarts from 0 when re-enabled. Out-of-range index: ignored.
+  void setThrusterEnabled(int index, bool enabled);
+  [[nodiscard]] bool thrusterEnabled(int index) const;
+
+  [[nodiscard]] const EffectivenessMatrix& effectiveness() const { return b_; }
+  [[nodiscard]] int activeCount() const;
+  [[nodiscard]] int activeRank() const { return rank_; }  //!< rank of B over the enabled thrusters
+  [[nodiscard]] bool initialised() const { return initialised_; }
+
+  /// Clears the rate-limit memory (previous thrust := 0).
+  void reset();
+
+  /// Weighted minimum-norm solution f = W⁻¹Bᵀ(BW⁻¹Bᵀ)⁻¹τ over the enabled set, no limits (least-squares
+  /// minimum-norm if the enabled set has rank < 6). O(1).
+  [[nodiscard]] ThrusterVector unconstrainedThrust(const Vector6& tau_body) const;
+
+  /// Limits that apply to the next allocate(): asymmetric range ∩ rate window around the previous thrust;
+  /// [0, 0] for disabled thrusters and unused slots. [N]
+  void thrustBounds(ThrusterVector& lower_n, ThrusterVector& upper_n) const;
+
+  /// Lever arm used by the direction metric (AllocationParams::characteristic_length_m or the RMS lever
+  /// arm of the layout). [m]
+  [[nodiscard]] Scalar characteristicLength() const { return length_m_; }
+
+ private:
+  void rebuild();
+  void weightedPseudoInverse(ThrusterMask mask, PseudoInverse& pinv, int* rank) const;
+  [[nodiscard]] ThrusterVector redistribute(const Vector6& tau, const ThrusterVector& f_u,
+                                            const ThrusterVector& lo, const ThrusterVector& hi) const;
+  [[nodiscard]] bool maxScale(const ThrusterVector& f_u, const ThrusterVector& lo, const ThrusterVector& hi,
+                              ThrusterVector& f_out) const;
+  [[nodiscard]] Scalar residual(const Vector6& tau, const ThrusterVector& f) const;
+
+  ThrusterLayout layout_{};
+  AllocationParams params_{};
+  EffectivenessMatrix b_ = EffectivenessMatrix::Zero();
+  PseudoInverse pinv_ = PseudoInverse::Zero();
+  NullBasis null_basis_ = NullBasis::Zero();
+  ThrusterVector inv_sqrt_w_ = ThrusterVector::Ones();
+  ThrusterVector min_n_ = ThrusterVector::Zero();   //!< static lower limit along direction [N]
+  ThrusterVector max_n_ = ThrusterVector::Zero();   //!< static upper limit along direction [N]
+  ThrusterVector step_n_ = ThrusterVector::Zero();  //!< rate·dt per tick, 0 = unlimited [N]
+  ThrusterVector prev_n_ = ThrusterVector::Zero();  //!< rate-limit memory [N]
+  ThrusterMask enabled_ = 0U;
+  int nullity_ = 0;
+  int rank_ = 0;
+  int iterations_ = 0;
+  Scalar length_m_ = 1.0;
+  bool initialised_ = false;
+};
+
+}  // namespace auv::core
