@@ -1,6 +1,15 @@
 # auv_protocol: the CAN codec shared by firmware and simulator. OS-free like the core (no heap, no exceptions).
+# Links auv_core for the message vocabulary (core::Vector6, ThrusterVector) and wrapAngle.
 auv_glob_library(auv_protocol
   SOURCE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
   INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/..
-  PUBLIC_LIBS auv_hal_headers
+  PUBLIC_LIBS auv_hal_headers auv_core
   PRIVATE_LIBS auv_embedded_flags)
+
+# tests/CMakeLists.txt links the protocol tests with `auv_hal`, which no other file defines; without a
+# target of that name the link line would carry a bare -lauv_hal. It names the OS-free HAL interfaces,
+# which is all the codec tests need. Remove this block if hal/ ever defines auv_hal itself.
+if(NOT TARGET auv_hal)
+  add_library(auv_hal INTERFACE)
+  target_link_libraries(auv_hal INTERFACE auv_hal_headers)
+endif()

@@ -1,0 +1,30 @@
+// ControllerStatusMsg.hpp — the controller's heartbeat to every node (frame ControllerStatus, DBC 0x300):
+// supervisor state, fault flags (core::FaultFlags bits), loop timing telemetry and a summary of the
+// receive-side reject counters.
+#pragma once
+
+#include <cstdint>
+
+#include "protocol/RxRejectSummary.hpp"
+
+namespace auv::protocol {
+
+/// DBC VAL_ table of ControllerStatus.State (SPEC §5: boot → disarmed → armed → fault).
+enum class ControllerState : std::uint8_t {
+  kBoot = 0,
+  kDisarmed = 1,
+  kArmed = 2,
+  kFault = 3,
+};
+inline constexpr std::uint8_t kControllerStateMax = 3U;
+
+struct ControllerStatusMsg {
+  ControllerState state = ControllerState::kBoot;
+  std::uint32_t fault_flags = 0U;     //!< core::FaultFlags bit set
+  std::uint32_t overrun_count = 0U;   //!< loop periods missed since start
+  std::uint32_t worst_step_us = 0U;   //!< longest read→step→write so far [µs]
+  std::uint32_t tick = 0U;            //!< controller tick counter
+  RxRejectSummary rx{};               //!< receive rejects, summed over all channels, saturated at 65535
+};
+
+}  // namespace auv::protocol

@@ -1,0 +1,53 @@
+// Crc8J1850.hpp — CRC-8/SAE-J1850, the checksum of AUTOSAR E2E profile 1, used by every frame in
+// config/can/auv.dbc. Parameters (SAE J1850; AUTOSAR SWS CRC Library §7.2.1): width 8, poly 0x1D,
+// init 0xFF, no reflection, xor-out 0xFF, check("123456789") = 0x4B.
+// Table-free bitwise form: 8 shifts per byte, no 256-byte table in flash, constexpr so tests can
+// evaluate it at compile time. Incremental (init/update/finish) so the Data ID bytes and the frame
+// payload can be fed without building a joined buffer.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+namespace auv::protocol {
+
+inline constexpr std::uint8_t kCrc8J1850Poly = 0x1DU;    //!< x^8 + x^4 + x^3 + x^2 + 1
+inline constexpr std::uint8_t kCrc8J1850Init = 0xFFU;
+inline constexpr std::uint8_t kCrc8J1850XorOut = 0xFFU;
+
+/// Register value before the first byte. O(1).
+[[nodiscard]] constexpr std::uint8_t crc8J1850Init() { return kCrc8J1850Init; }
+
+/// Feed one byte into the register (MSB first, no reflection). O(1): 8 iterations.
+[[nodiscard]] constexpr std::uint8_t crc8J1850Update(std::uint8_t reg, std::uint8_t byte) {
+  std::uint8_t r = static_cast<std::uint8_t>(reg ^ byte);
+  for (int bit = 0; bit < 8; ++bit) {
+    const bool msb = (r & 0x80U) != 0U;
+    r = static_cast<std::uint8_t>(r << 1U);
+    if (msb) {
+      r = static_cast<std::uint8_t>(r ^ kCrc8J1850Poly);
+    }
+  }
+  return r;
+}
+
+/// Feed a byte range. O(len).
+[[nodiscard]] constexpr std::uint8_t crc8J1850Update(std::uint8_t reg, std::span<const std::uint8_t> bytes) {
+  for (const std::uint8_t b : bytes) {
+    reg = crc8J1850Update(reg, b);
+  }
+  return reg;
+}
+
+/// Final value from the register. O(1).
+[[nodiscard]] constexpr std::uint8_t crc8J1850Finish(std::uint8_t reg) {
+  return static_cast<std::uint8_t>(reg ^ kCrc8J1850XorOut);
+}
+
+/// One-shot CRC-8/SAE-J1850 of a byte range. O(len).
+[[nodiscard]] constexpr std::uint8_t crc8J1850(std::span<const std::uint8_t> bytes) {
+  return crc8J1850Finish(crc8J1850Update(crc8J1850Init(), bytes));
+}
+
+}  // namespace auv::protocol

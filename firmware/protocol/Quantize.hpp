@@ -1,0 +1,47 @@
+// Quantize.hpp — physical value ↔ fixed-point raw value, the one place where rounding happens.
+// raw = llround(clamp(value · scale)) (half away from zero, independent of the FP rounding mode),
+// physical = raw · factor. Pure and deterministic, so the offline runner and a HIL run over vcan see
+// bit-identical numbers. Worst quantisation error of an unclamped value: factor / 2.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+namespace auv::protocol {
+
+/// Fixed-point description of one signal: physical = raw · factor; raw ∈ [raw_min, raw_max].
+struct FixedPoint {
+  double factor;        //!< physical units per LSB, as written in the DBC
+  double scale;         //!< 1 / factor (exact where the DBC factor is a power of ten's inverse)
+  std::int64_t raw_min;
+  std::int64_t raw_max;
+};
+
+/// Quantise one finite value; clamps to [raw_min, raw_max] and sets `saturated` when it had to.
+/// Precondition: std::isfinite(value) (the encoders check first). O(1).
+[[nodiscard]] inline std::int64_t quantize(double value, const FixedPoint& fp, bool& saturated) {
+  const double scaled = value * fp.scale;
+  const auto lo = static_cast<double>(fp.raw_min);
+  const auto hi = static_cast<double>(fp.raw_max);
+  if (scaled > hi) {
+    saturated = true;
+    return fp.raw_max;
+  }
+  if (scaled < lo) {
+    saturated = true;
+    return fp.raw_min;
+  }
+  return static_cast<std::int64_t>(std::llround(scaled));
+}
+
+/// Physical value of a raw value. O(1).
+[[nodiscard]] inline double dequantize(std::int64_t raw, const FixedPoint& fp) {
+  return static_cast<double>(raw) * fp.factor;
+}
+
+/// Raw value inside the signal's DBC range. O(1).
+[[nodiscard]] constexpr bool rawInRange(std::int64_t raw, const FixedPoint& fp) {
+  return raw >= fp.raw_min && raw <= fp.raw_max;
+}
+
+}  // namespace auv::protocol
