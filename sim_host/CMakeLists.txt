@@ -5,11 +5,13 @@ auv_glob_library(auv_sim_models
   PUBLIC_LIBS auv_core)
 
 # One executable per file in sim_host/tools/ (e.g. auv_plant_eval.cpp → auv_plant_eval).
+# Tools may use CLI11 for their command line.
+find_package(CLI11 REQUIRED)
 file(GLOB AUV_SIM_TOOLS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)
 foreach(tool_src IN LISTS AUV_SIM_TOOLS)
   get_filename_component(tool_name ${tool_src} NAME_WE)
   add_executable(${tool_name} ${tool_src})
-  target_link_libraries(${tool_name} PRIVATE auv_sim_models auv_warnings)
+  target_link_libraries(${tool_name} PRIVATE auv_sim_models auv_warnings CLI11::CLI11)
 endforeach()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/offline/CMakeLists.txt)

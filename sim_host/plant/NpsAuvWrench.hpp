@@ -1,0 +1,55 @@
+// NpsAuvWrench.hpp — the NPS AUV II "controlled by forces and moments" (the seed paper's simulation,
+// reference §7): 12 states (η, ν), a generalized force τ ∈ R⁶ at CO applied directly to the same hull as
+// NpsAuv (same M, X_h..N_h, cross-flow, restoring, same variant switch), without the fin/propeller model.
+//
+// Hull resistance: in npsauv.m the only surge resistance lives inside the propulsion term
+// (r2·u_r²·Xprop = thrust − r2·Cd0·u_r²). Dropping tau_control would leave surge undamped, so this
+// form keeps X_res = −r2·Cd0·u_r·|u_r| = −55.425·u_r·|u_r| [N] (equals MSS's zero-thrust resistance for
+// u_r > 0, and opposes motion when backing; reference §7). The epsilon terms (Zqn, Mqn, Kpn, …) vanish at
+// the self-propulsion point and are not kept. Steady surge under τ_X: u = sqrt(τ_X/55.425).
+//
+// ν̇ = Dnu_c + M⁻¹(τ + X_res + hull terms) is affine in τ with slope M⁻¹, so a computed-torque law is
+// τ = M·(ν̇_des − nuDot(η, ν, 0, c)).
+#pragma once
+
+#include "sim_host/plant/NpsAuvHull.hpp"
+#include "sim_host/plant/NpsAuvTypes.hpp"
+
+namespace auv::sim {
+
+/// [η; ν] = [x y z φ θ ψ | u v w p q r] ([m], [rad], [m/s], [rad/s]).
+using State12 = Eigen::Matrix<Scalar, 12, 1>;
+
+class NpsAuvWrench {
+ public:
+  explicit NpsAuvWrench(const NpsAuvConfig& config = {});
+
+  /// Rigid-body + added mass M at CO (constant, symmetric positive definite). [kg, kg m, kg m²]
+  [[nodiscard]] const Matrix6& massMatrix() const { return hull_.massMatrix(); }
+  [[nodiscard]] const Matrix6& massMatrixInverse() const { return hull_.massMatrixInverse(); }
+
+  /// ν̇ for pose η, body velocity ν (absolute), wrench τ at CO [N, N m] and current c. O(1).
+  [[nodiscard]] Vector6 nuDot(const Vector6& eta, const Vector6& nu, const Vector6& tau,
+                              const NpsCurrent& current) const;
+
+  /// η̇ = J(η)·ν. T(θ) uses core::eulerRateTransform, which floors |cos θ| at core::kMinCosPitch (1e-6,
+  /// sign kept) so the Euler singularity at θ = ±90° gives large but finite rates instead of inf/NaN.
+  [[nodiscard]] Vector6 etaDot(const Vector6& eta, const Vector6& nu) const;
+
+  /// Full state derivative for an integrator: [η̇; ν̇].
+  [[nodiscard]] State12 derivative(const State12& x, const Vector6& tau, const NpsCurrent& current) const;
+
+  /// Surge resistance X_res(u_r) = −r2·Cd0·u_r·|u_r| [N].
+  [[nodiscard]] Scalar surgeResistance(Scalar u_r_mps) const;
+
+  /// r2·Cd0 = 55.42508125 [N s²/m²].
+  [[nodiscard]] Scalar surgeResistanceCoefficient() const { return resistance_coefficient_; }
+
+  [[nodiscard]] const NpsAuvHull& hull() const { return hull_; }
+
+ private:
+  NpsAuvHull hull_;
+  Scalar resistance_coefficient_;
+};
+
+}  // namespace auv::sim
