@@ -82,8 +82,10 @@ void ThirdOrderFilter::init(Scalar bandwidth_rad_s, Scalar dt_s, Scalar initial_
 void ThirdOrderFilter::reset(Scalar value) { x_ = Vector3(value, 0.0, 0.0); }
 
 void ThirdOrderFilter::step(Scalar input) {
-  const Vector3 next = phi_ * x_ + gamma_ * input;
-  x_ = next;
+  // x' = Φx + Γu written as x' = e₁u + Φ(x − e₁u), identical because Γ = (I − Φ)e₁ (see header).
+  const Vector3 deviation(x_(0) - input, x_(1), x_(2));
+  const Vector3 next = phi_ * deviation;
+  x_ = Vector3(next(0) + input, next(1), next(2));
 }
 
 }  // namespace auv::core

@@ -17,6 +17,13 @@
 // precision instead of being the difference of two numbers close to 1.
 // Samples x_k are therefore the exact samples of the continuous ODE driven by the piecewise-constant
 // input u(t) = u_k on [t_k, t_k + dt): no numerical integration, no numerical differentiation.
+//
+// Update form: since A e₁ = −B, A⁻¹B = −e₁ and Γ = A⁻¹(Φ − I)B = (I − Φ)e₁, so x' = Φx + Γu is exactly
+// x' = e₁u + Φ(x − e₁u). step() evaluates the second form: a filter at rest at its input stays there
+// bit-exactly (with Φx + Γu the rounding of Φ₁₁ and Γ₁ shifts the fixed point by ≈ 3u·ε/(ω dt), e.g.
+// 1.5e-12 m at 3.5 m, ω = 1 rad/s, 1 kHz), and rounding scales with the distance to the target rather
+// than with the absolute pose (a 100 m depth offset costs nothing). Γ is still computed at init, from
+// its own closed form, for inspection; the tests check Γ = (I − Φ)e₁ and both against e^{[A B; 0 0]dt}.
 #pragma once
 
 #include "core/Types.hpp"
@@ -37,7 +44,8 @@ class ThirdOrderFilter {
   /// At rest at `value`: x = [value, 0, 0]. O(1).
   void reset(Scalar value);
 
-  /// x ← Φ x + Γ u, i.e. advance by one step dt with `input` held constant over the step. O(1).
+  /// x ← Φ x + Γ u (evaluated as e₁u + Φ(x − e₁u)): advance by one step dt with `input` held constant
+  /// over the step. O(1).
   void step(Scalar input);
 
   [[nodiscard]] const Vector3& state() const { return x_; }  //!< [y, ẏ, ÿ]
@@ -46,7 +54,7 @@ class ThirdOrderFilter {
   [[nodiscard]] Scalar acceleration() const { return x_(2); }
 
   [[nodiscard]] const Matrix3& phi() const { return phi_; }      //!< Φ = e^{A dt}
-  [[nodiscard]] const Vector3& gamma() const { return gamma_; }  //!< Γ = ∫₀^dt e^{As} ds B
+  [[nodiscard]] const Vector3& gamma() const { return gamma_; }  //!< Γ = ∫₀^dt e^{As} ds B = (I − Φ)e₁
   [[nodiscard]] Scalar bandwidthRadS() const { return bandwidth_rad_s_; }  //!< ω in effect (clamped)
   [[nodiscard]] Scalar stepS() const { return dt_s_; }                     //!< dt in effect (clamped)
 
