@@ -34,7 +34,7 @@ if(TRUE)
   auv_add_gtests(DIR ${CMAKE_CURRENT_SOURCE_DIR}/hal/inproc LIBS auv_hal_inproc auv_protocol)
 endif()
 if(TRUE)
-  auv_add_gtests(DIR ${CMAKE_CURRENT_SOURCE_DIR}/hal/linux LIBS auv_hal_linux LABELS hil)
+  # hal/linux tests need AF_CAN: built and registered (through vcan-run) by tests/hil/CMakeLists.txt.
 endif()
 auv_add_gtests(DIR ${CMAKE_CURRENT_SOURCE_DIR}/sim_host/plant LIBS auv_sim_models)
 auv_add_gtests(DIR ${CMAKE_CURRENT_SOURCE_DIR}/sim_host/thruster LIBS auv_sim_models)

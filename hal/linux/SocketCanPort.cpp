@@ -35,14 +35,30 @@ std::uint64_t readClockNs(clockid_t clock) {
 }
 
 /// CLOCK_REALTIME arrival stamp → CLOCK_MONOTONIC, clamped to "now" (see SocketCanPort.hpp).
+/// The realtime−monotonic offset is sampled as realtime, monotonic, realtime; a preemption between the
+/// reads would shift the result by its length, so the tightest of kOffsetSamples brackets is used.
 std::uint64_t realtimeToMonotonicNs(std::uint64_t arrival_real_ns) {
-  const std::uint64_t mono_now = readClockNs(CLOCK_MONOTONIC);
-  const std::uint64_t real_now = readClockNs(CLOCK_REALTIME);
-  if (arrival_real_ns >= real_now) {
-    return mono_now;
+  constexpr int kOffsetSamples = 4;
+  constexpr std::uint64_t kGoodBracketNs = 20'000U;  // tighter than that: stop sampling
+  std::uint64_t best_gap = ~std::uint64_t{0};
+  std::uint64_t real_mid = 0U;
+  std::uint64_t mono = 0U;
+  for (int i = 0; i < kOffsetSamples && best_gap > kGoodBracketNs; ++i) {
+    const std::uint64_t r0 = readClockNs(CLOCK_REALTIME);
+    const std::uint64_t m = readClockNs(CLOCK_MONOTONIC);
+    const std::uint64_t r1 = readClockNs(CLOCK_REALTIME);
+    const std::uint64_t gap = r1 >= r0 ? r1 - r0 : 0U;
+    if (gap < best_gap) {
+      best_gap = gap;
+      real_mid = r0 + gap / 2U;
+      mono = m;
+    }
   }
-  const std::uint64_t age_ns = real_now - arrival_real_ns;
-  return age_ns < mono_now ? mono_now - age_ns : 0U;
+  if (arrival_real_ns >= real_mid) {
+    return mono;
+  }
+  const std::uint64_t age_ns = real_mid - arrival_real_ns;
+  return age_ns < mono ? mono - age_ns : 0U;
 }
 
 bool isValidFdLength(std::uint8_t len) {

@@ -13,8 +13,9 @@
 //
 // Receive timestamps: the kernel stamps frames on arrival with CLOCK_REALTIME (SO_TIMESTAMPNS). We
 // convert each one to CLOCK_MONOTONIC (hal::Clock's time base) by subtracting the realtime−monotonic
-// offset sampled in the same receive() call. The result is exact unless the realtime clock is stepped
-// between arrival and the read (an NTP slew changes it by ppm); it is clamped to never lie in the future.
+// offset sampled (bracketed realtime/monotonic/realtime reads, tightest of a few) in the same receive()
+// call. The result is exact to the bracket width unless the realtime clock is stepped between arrival
+// and the read (an NTP slew changes it by ppm); it is clamped to never lie in the future.
 //
 // Local loopback stays on (kernel default): on vcan another process on the host sees our frames only
 // through it (rt-and-can.md §3). Our own frames are not received back (CAN_RAW_RECV_OWN_MSGS off).

@@ -1,0 +1,30 @@
+# Hardware-in-the-loop tests over vcan (SPEC §6). The tests/hal/linux/*Test.cpp programs are built here.
+# Those that need SocketCAN (SocketCan*Test) run through vcan-run — directly where the host kernel has
+# vcan, otherwise inside a User-Mode Linux guest — with all cases of one program in one boot, so CTest
+# sees one test per program (label hil). The others (clock, real-time set-up) run on the host directly.
+set(AUV_VCAN_RUN ${CMAKE_CURRENT_SOURCE_DIR}/vcan-run)
+# sch_tbf: the queue tests put a token-bucket qdisc on vcan0 to get a transmit queue that can fill.
+set(AUV_VCAN_RUN_ARGS --module sch_tbf --timeout 300)
+
+file(GLOB hal_linux_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/hal/linux/*Test.cpp)
+foreach(src IN LISTS hal_linux_tests)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE auv_hal_linux GTest::gtest GTest::gtest_main auv_warnings)
+  target_compile_definitions(${name} PRIVATE
+    AUV_TEST_DATA_DIR="${AUV_TEST_DATA_DIR}" AUV_CONFIG_DIR="${AUV_CONFIG_DIR}"
+    AUV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(name MATCHES "^SocketCan")
+    add_test(NAME hil.${name}
+      COMMAND ${AUV_VCAN_RUN} ${AUV_VCAN_RUN_ARGS} -- $<TARGET_FILE:${name}> --gtest_color=no)
+    # Above vcan-run's own bound (command timeout + boot), so vcan-run reports a hang itself.
+    set_tests_properties(hil.${name} PROPERTIES LABELS hil TIMEOUT 420)
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+  endif()
+endforeach()
+
+# The runner itself: exit status, argument quoting, working directory, the interface and the options.
+add_test(NAME hil.vcan-run.selftest
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vcan-run-selftest ${AUV_VCAN_RUN})
+set_tests_properties(hil.vcan-run.selftest PROPERTIES LABELS hil TIMEOUT 300)
