@@ -1,6 +1,7 @@
 // BlueRov2Heavy.cpp — see BlueRov2Heavy.hpp.
 #include "sim_host/plant/BlueRov2Heavy.hpp"
 
+#include <Eigen/Geometry>  // cross product
 #include <cmath>
 
 #include "core/Kinematics.hpp"
