@@ -44,7 +44,8 @@ Scalar t200Polynomial(Scalar v) {
 Scalar shape(ThrustCurveKind kind, Scalar s) {
   switch (kind) {
     case ThrustCurveKind::kT200:
-      return t200Polynomial(std::min(s, kT200PeakInput)) / kT200PeakThrustN;
+      // Exactly 1 from the peak on; min() keeps round-off just below the (flat) peak from exceeding 1.
+      return s >= kT200PeakInput ? 1.0 : std::min(t200Polynomial(s) / kT200PeakThrustN, 1.0);
     case ThrustCurveKind::kQuadratic:
     default:
       return s * s;

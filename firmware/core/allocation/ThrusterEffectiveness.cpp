@@ -1,6 +1,7 @@
 // ThrusterEffectiveness.cpp — B = [d_i; r_i × d_i] from the layout, its masked rank, layout checks.
 #include "core/allocation/ThrusterEffectiveness.hpp"
 
+#include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>

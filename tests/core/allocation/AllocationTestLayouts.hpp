@@ -1,0 +1,69 @@
+// AllocationTestLayouts.hpp — the layouts the allocation tests share: BlueROV2 Heavy (8 × T200, reference
+// npsauv.md §9.2) and the same geometry with quadratic (k|n|n) curves, plus helpers.
+#pragma once
+
+#include <cmath>
+
+#include "core/allocation/ThrusterParams.hpp"
+
+namespace auv::core::test {
+
+// Measured T200 full-command thrust and deadband, uf-mil/mil2 PR #570 (reference/allocation.md).
+inline constexpr Scalar kT200ForwardN = 51.5;   //!< [N]
+inline constexpr Scalar kT200ReverseN = 39.9;   //!< [N]
+inline constexpr Scalar kT200Deadband = 0.07;   //!< [-]
+
+/// BlueROV2 Heavy geometry (von Benzon et al. 2022 Table A1 via npsauv.md §9.2), body FRD about CO.
+inline ThrusterLayout blueRov2Heavy(ThrustCurveKind curve = ThrustCurveKind::kT200) {
+  const Scalar h = 1.0 / std::sqrt(2.0);
+  const Vector3 pos[8] = {{0.156, 0.111, 0.085},  {0.156, -0.111, 0.085}, {-0.156, 0.111, 0.085},
+                          {-0.156, -0.111, 0.085}, {0.12, 0.218, 0.0},     {0.12, -0.218, 0.0},
+                          {-0.12, 0.218, 0.0},     {-0.12, -0.218, 0.0}};
+  const Vector3 dir[8] = {{h, -h, 0.0},         {h, h, 0.0},          {-h, -h, 0.0},        {-h, h, 0.0},
+                          {0.0, 0.0, -1.0},     {0.0, 0.0, -1.0},     {0.0, 0.0, -1.0},     {0.0, 0.0, -1.0}};
+  ThrusterLayout l;
+  l.count = 8;
+  for (int i = 0; i < 8; ++i) {
+    ThrusterParams& t = l.thrusters[static_cast<std::size_t>(i)];
+    t.position_m = pos[i];
+    t.direction = dir[i];
+    t.curve = curve;
+    t.max_forward_thrust_n = kT200ForwardN;
+    t.max_reverse_thrust_n = kT200ReverseN;
+    t.deadband_command = kT200Deadband;
+  }
+  return l;
+}
+
+/// Same geometry, quadratic curves with other asymmetric limits, some thrusters wired reversed.
+inline ThrusterLayout quadraticHeavy() {
+  ThrusterLayout l = blueRov2Heavy(ThrustCurveKind::kQuadratic);
+  for (int i = 0; i < 8; ++i) {
+    ThrusterParams& t = l.thrusters[static_cast<std::size_t>(i)];
+    t.max_forward_thrust_n = 40.0 + 2.0 * i;
+    t.max_reverse_thrust_n = 25.0 + 1.5 * i;
+    t.deadband_command = 0.05;
+    t.direction_sign = (i == 5 || i == 6) ? -1.0 : 1.0;  // T6, T7 reversed (npsauv.md §9.3 handedness)
+  }
+  return l;
+}
+
+/// Six thrusters, exactly actuated (null space 0): three along the axes at the origin offsets.
+inline ThrusterLayout sixThrusterCube() {
+  ThrusterLayout l;
+  l.count = 6;
+  const Vector3 pos[6] = {{0.0, 0.2, 0.0}, {0.0, -0.2, 0.0}, {0.2, 0.0, 0.0},
+                          {-0.2, 0.0, 0.0}, {0.0, 0.2, 0.0}, {0.2, 0.0, 0.0}};
+  const Vector3 dir[6] = {{1, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+  for (int i = 0; i < 6; ++i) {
+    ThrusterParams& t = l.thrusters[static_cast<std::size_t>(i)];
+    t.position_m = pos[i];
+    t.direction = dir[i];
+    t.curve = ThrustCurveKind::kQuadratic;
+    t.max_forward_thrust_n = 30.0;
+    t.max_reverse_thrust_n = 20.0;
+  }
+  return l;
+}
+
+}  // namespace auv::core::test
