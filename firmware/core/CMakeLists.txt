@@ -6,3 +6,6 @@ auv_glob_library(auv_core
   INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/..
   PUBLIC_LIBS Eigen3::Eigen
   PRIVATE_LIBS auv_embedded_flags)
+# Eigen's run-time heap guard is compiled in everywhere the core is used: it costs nothing unless a test
+# switches allocation off (Eigen::internal::set_is_malloc_allowed(false)), and then any Eigen heap use asserts.
+target_compile_definitions(auv_core PUBLIC EIGEN_RUNTIME_NO_MALLOC)

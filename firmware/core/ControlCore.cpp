@@ -1,0 +1,32 @@
+// ControlCore.cpp — see ControlCore.hpp.
+#include "core/ControlCore.hpp"
+
+namespace auv::core {
+
+bool ControlCore::init(const CoreParams& params, const Vector6& initial_eta) {
+  params_ = params;
+  reference_.init(params.reference, initial_eta);
+  controller_.init(params.controller);
+  output_ = CoreOutput{};
+  return allocator_.init(params.thrusters, params.allocation);
+}
+
+const CoreOutput& ControlCore::step(const Measurement& measurement, std::uint64_t tick) {
+  output_.tick = tick;
+  output_.reference = reference_.step();
+  output_.control = controller_.step(output_.reference, measurement);
+
+  constexpr std::uint32_t kForceZero = kFaultNonFiniteInput | kFaultNonFiniteOutput;
+  if ((output_.control.faults & kForceZero) != 0U) {
+    output_.allocation = AllocationResult{};  // zero thrust, zero command
+    allocator_.reset();                       // the rate limit restarts from rest
+    output_.safe_state = true;
+  } else {
+    output_.allocation = allocator_.allocate(output_.control.tau_body);
+    output_.safe_state = false;
+  }
+  output_.faults = output_.control.faults | output_.allocation.faults;
+  return output_;
+}
+
+}  // namespace auv::core

@@ -1,0 +1,68 @@
+// ControlCore.hpp — the whole control core as one pure step over explicit structs (SPEC §2):
+//   measurement (decoded from the bus) → reference → NN controller → thruster allocation → commands.
+// Shared unchanged by the firmware binary, the simulators and the tests. No heap after init, no exceptions,
+// no OS headers; every loop inside is bounded by a compile-time size.
+#pragma once
+
+#include <cstdint>
+
+#include "core/Measurement.hpp"
+#include "core/Status.hpp"
+#include "core/Types.hpp"
+#include "core/allocation/ControlAllocator.hpp"
+#include "core/allocation/ThrusterParams.hpp"
+#include "core/nn/NnController.hpp"
+#include "core/nn/NnParams.hpp"
+#include "core/reference/ReferenceGenerator.hpp"
+#include "core/reference/ReferenceParams.hpp"
+
+namespace auv::core {
+
+struct CoreParams {
+  NnControllerParams controller{};
+  ReferenceParams reference{};
+  ThrusterLayout thrusters{};
+  AllocationParams allocation{};
+};
+
+/// Everything one tick produced: what goes on the bus (allocation.command) and the telemetry.
+struct CoreOutput {
+  std::uint64_t tick = 0U;                //!< tick this output answers
+  ReferenceSample reference{};            //!< ηd, η̇d, η̈d used this tick
+  ControllerOutput control{};             //!< τ requested, e, r, ‖Ŵ‖, ‖V̂‖
+  AllocationResult allocation{};          //!< thrust [N], command [-1, 1], achieved wrench
+  std::uint32_t faults = kFaultNone;      //!< union of controller and allocator FaultFlags
+  bool safe_state = false;                //!< true: commands forced to zero this tick (fault)
+};
+
+class ControlCore {
+ public:
+  /// Configure every stage. Returns false if the thruster layout is unusable (rank < 6). Call once, before
+  /// the loop; the only place that may take time. Allocates nothing.
+  [[nodiscard]] bool init(const CoreParams& params, const Vector6& initial_eta);
+
+  /// One control period. O(1): a fixed number of flops (see NnController.hpp and ControlAllocator.hpp).
+  /// Faults that make τ untrustworthy (non-finite input or output) force all commands to exactly zero at
+  /// once — bypassing the rate limit, which exists to protect the thrusters, not to delay a stop.
+  [[nodiscard]] const CoreOutput& step(const Measurement& measurement, std::uint64_t tick);
+
+  /// Run-time thruster failure / recovery: the allocator rebuilds its pseudo-inverse without allocating.
+  void setThrusterEnabled(int index, bool enabled) { allocator_.setThrusterEnabled(index, enabled); }
+  /// Switch the reference to hold the given pose (smoothly, through the reference filter).
+  void holdAt(const Vector6& eta) { reference_.holdAt(eta); }
+
+  [[nodiscard]] const NnController& controller() const { return controller_; }
+  [[nodiscard]] const ControlAllocator& allocator() const { return allocator_; }
+  [[nodiscard]] const ReferenceGenerator& reference() const { return reference_; }
+  [[nodiscard]] const CoreParams& params() const { return params_; }
+  [[nodiscard]] const CoreOutput& last() const { return output_; }
+
+ private:
+  CoreParams params_{};
+  ReferenceGenerator reference_{};
+  NnController controller_{};
+  ControlAllocator allocator_{};
+  CoreOutput output_{};
+};
+
+}  // namespace auv::core

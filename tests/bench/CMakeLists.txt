@@ -1,0 +1,12 @@
+# Benchmarks (Google Benchmark): never part of `make test`; run with `make bench`.
+if(NOT AUV_BUILD_BENCHMARKS)
+  return()
+endif()
+find_package(benchmark REQUIRED)
+file(GLOB _bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Bench.cpp)
+foreach(src IN LISTS _bench_sources)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
+  target_link_libraries(${name} PRIVATE auv_core benchmark::benchmark auv_warnings)
+endforeach()

@@ -1,0 +1,159 @@
+// NoHeapTest.cpp — "no heap after init" (SPEC §2, STYLE lesson 9), proven: every global allocation path
+// (operator new in all forms, and malloc/calloc/realloc outside sanitizer builds) is counted while 10,000
+// control-core steps run with Eigen's own EIGEN_RUNTIME_NO_MALLOC switch set to "forbidden". The test
+// first proves the counter itself sees an allocation, so it cannot pass vacuously.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+
+#include "TestLayouts.hpp"
+#include "core/ControlCore.hpp"
+
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+
+void noteAllocation() {
+  if (g_counting.load(std::memory_order_relaxed)) {
+    g_allocations.fetch_add(1, std::memory_order_relaxed);
+  }
+}
+}  // namespace
+
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+// glibc: the C allocator is interposable; __libc_* are its real entry points. (Sanitizers own malloc.)
+extern "C" {
+void* __libc_malloc(std::size_t);            // NOLINT(bugprone-reserved-identifier)
+void* __libc_calloc(std::size_t, std::size_t);  // NOLINT(bugprone-reserved-identifier)
+void* __libc_realloc(void*, std::size_t);     // NOLINT(bugprone-reserved-identifier)
+void* malloc(std::size_t n) {                 // NOLINT
+  noteAllocation();
+  return __libc_malloc(n);
+}
+void* calloc(std::size_t n, std::size_t s) {  // NOLINT
+  noteAllocation();
+  return __libc_calloc(n, s);
+}
+void* realloc(void* p, std::size_t n) {  // NOLINT
+  noteAllocation();
+  return __libc_realloc(p, n);
+}
+}
+constexpr bool kMallocCounted = true;
+void* rawAlloc(std::size_t n) { return __libc_malloc(n); }
+#else
+constexpr bool kMallocCounted = false;
+void* rawAlloc(std::size_t n) { return std::malloc(n); }  // NOLINT(cppcoreguidelines-no-malloc)
+#endif
+
+// --- counting replacements of the global allocation functions -------------------------------------------
+void* operator new(std::size_t n) {
+  noteAllocation();
+  if (void* p = rawAlloc(n == 0 ? 1 : n)) {
+    return p;
+  }
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return ::operator new(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  noteAllocation();
+  return rawAlloc(n == 0 ? 1 : n);
+}
+void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return ::operator new(n, t); }
+void* operator new(std::size_t n, std::align_val_t a) {
+  noteAllocation();
+  const std::size_t align = static_cast<std::size_t>(a);
+  if (void* p = std::aligned_alloc(align, ((n + align - 1) / align) * align)) {
+    return p;
+  }
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n, std::align_val_t a) { return ::operator new(n, a); }
+void operator delete(void* p) noexcept { std::free(p); }  // NOLINT(cppcoreguidelines-no-malloc)
+void operator delete[](void* p) noexcept { std::free(p); }  // NOLINT(cppcoreguidelines-no-malloc)
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }  // NOLINT(cppcoreguidelines-no-malloc)
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }  // NOLINT(cppcoreguidelines-no-malloc)
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }  // NOLINT
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }  // NOLINT
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }  // NOLINT
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }  // NOLINT
+
+
+
+namespace auv::core {
+namespace {
+
+struct CountingWindow {
+  CountingWindow() {
+    g_allocations = 0;
+    Eigen::internal::set_is_malloc_allowed(false);
+    g_counting = true;
+  }
+  ~CountingWindow() {
+    g_counting = false;
+    Eigen::internal::set_is_malloc_allowed(true);
+  }
+  CountingWindow(const CountingWindow&) = delete;
+  CountingWindow& operator=(const CountingWindow&) = delete;
+};
+
+TEST(NoHeapTest, CounterSeesAnAllocation) {
+  long seen = 0;
+  {
+    const CountingWindow window;
+    int* volatile p = new int(7);
+    delete p;
+    if (kMallocCounted) {
+      void* volatile q = std::malloc(16);  // NOLINT(cppcoreguidelines-no-malloc)
+      std::free(q);                        // NOLINT(cppcoreguidelines-no-malloc)
+    }
+    seen = g_allocations.load();
+  }
+  EXPECT_EQ(seen, kMallocCounted ? 2 : 1);
+}
+
+TEST(NoHeapTest, TenThousandCoreStepsAllocateNothing) {
+  CoreParams params{};
+  params.reference.mode = ReferenceMode::kSquareWave;
+  params.reference.square.amplitude << 1.0, 0.5, 0.3, 0.05, 0.05, 0.2;
+  params.reference.square.period_s << 8.0, 10.0, 6.0, 5.0, 7.0, 9.0;
+  params.reference.filter.bandwidth_rad_s = Vector6::Constant(2.0);
+  params.controller.kv = Vector6::Constant(30.0);
+  params.thrusters = test::eightThrusterLayout(40.0, 32.0, 2000.0);
+  params.controller.init_v_range = 0.1;
+  ControlCore core;
+  ASSERT_TRUE(core.init(params, Vector6::Zero()));  // init may allocate (it does not, but it is allowed to)
+
+  Measurement m;
+  Scalar checksum = 0.0;
+  std::uint32_t fault_ticks = 0U;
+  {
+    const CountingWindow window;
+    for (std::uint64_t tick = 0; tick < 10000U; ++tick) {
+      const Scalar t = static_cast<Scalar>(tick) * 1e-3;
+      m.eta << 0.2 * std::sin(t), 0.1 * std::cos(t), 0.05 * t, 0.01, -0.02, 3.1 * std::sin(0.5 * t);
+      m.nu << 0.1, 0.0, 0.01, 0.0, 0.001, 0.05;
+      if (tick == 3000U) {
+        core.setThrusterEnabled(2, false);  // run-time thruster failure: rebuilds the allocation
+      }
+      if (tick == 6000U) {
+        core.setThrusterEnabled(2, true);
+      }
+      if (tick == 7000U) {
+        m.eta[kYaw] = std::nan("");  // fault path: zero output
+      }
+      const CoreOutput& out = core.step(m, tick);
+      checksum += out.allocation.command.sum();
+      fault_ticks += out.safe_state ? 1U : 0U;
+    }
+  }
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_TRUE(std::isfinite(checksum));
+  EXPECT_EQ(fault_ticks, 1U);  // the NaN tick, and only it, forced the safe state
+}
+
+}  // namespace
+}  // namespace auv::core
