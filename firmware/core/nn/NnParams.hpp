@@ -58,14 +58,17 @@ struct NnControllerParams {
 
   /// Robustifying gain Kz [N s/m per unit ‖Ẑ‖_F] — not in the paper (ours). The proof (eqs. 23-26) only
   /// needs Kz > C₂, the unknown constant bounding the Taylor remainder; it cannot be computed, so the value
-  /// is chosen by scale: public Lewis-lab code uses 0.01–1 (Cremer's nn_controller.cpp: 0.05). The term
-  /// acts as extra derivative gain Kz(‖Ẑ‖_F + Z_B) on r, so it must stay a small fraction of Kv = 220:
-  /// with 0.05 it is 0.05·(‖Ẑ‖(0) ≈ 12 + 100) ≈ 5.6 (2.5 % of Kv) at start, 10 (4.5 %) at ‖Ẑ‖_F = Z_B,
-  /// and would only reach Kv/4 at ‖Ẑ‖_F ≈ 1000, where weights are far beyond the bound they model.
-  Scalar kz = 0.05;
+  /// is chosen by scale. Public Lewis-lab code uses 0.01–1 (Cremer's nn_controller.cpp 0.05) on arms with
+  /// forces of a few newtons. The term acts as extra derivative gain Kz(‖Ẑ‖_F + Z_B) on r and must stay a
+  /// small fraction of Kv = 220, but ‖Ŵ‖ scales with the force the net must supply: with σ̄ ≈ 0.5, ‖σ̄‖ ≈ 4,
+  /// so a 2 kN feed-forward (5.4 t NPS AUV) needs ‖Ŵ‖ ≳ 500, and transients push it further (≈ 2000 on the
+  /// 100 kg test plant of NnControllerLearningTest). Hence the low end, 0.01: 0.01·(‖Ẑ‖(0) ≈ 12 + 100) ≈ 1.1
+  /// (0.5 % of Kv) at start, 21 (10 %) at ‖Ẑ‖_F = 2000; it would reach Kv/4 only at ‖Ẑ‖_F ≈ 5400.
+  Scalar kz = 0.01;
   /// Z_B, the assumed bound ‖Z‖_F < Z_B on the ideal weights (paper eq. 14) — not in the paper; 100 as in
-  /// every public implementation we know (matlab-ice, nn_controller.cpp). It enters only through the
-  /// robust gain above (and the proof's residual set), so Kz·Z_B = 5 N s/m is what matters in practice.
+  /// the public implementations (matlab-ice, nn_controller.cpp). For a vehicle of this size the ideal
+  /// weights are probably larger, but Z_B enters the control only through the constant part Kz·Z_B = 1 N s/m
+  /// of the robust gain (and the proof's residual set), so its exact value hardly matters; it is config.
   Scalar z_bound = 100.0;
 
   NnInputVector input_scale = defaultNnInputScale();  //!< x_i ← input_scale_i · x_i before the net [1/unit]
