@@ -373,15 +373,19 @@ AllocationResult ControlAllocator::allocate(const Vector6& tau_body) {
     const bool inside = (f_u.array() >= lo.array()).all() && (f_u.array() <= hi.array()).all();
     if (inside) {
       f = f_u;
+      res.method = AllocationMethod::kUnconstrained;
     } else {
       res.saturated = true;
       const ThrusterVector f_rpi = redistribute(tau_r, f_u, lo, hi);
       if (residual(tau_r, f_rpi) <= tol) {
         f = f_rpi;
+        res.method = AllocationMethod::kRedistributed;
       } else {
         // Candidates: RPI, plain clipping, exact maximal scaling. Smallest direction error wins.
         std::array<ThrusterVector, 3> cand{f_rpi, clampToBox(f_u, lo, hi), ThrusterVector::Zero()};
         const int n_cand = maxScale(f_u, lo, hi, cand[2]) ? 3 : 2;
+        constexpr std::array<AllocationMethod, 3> kCandMethod{
+            AllocationMethod::kRedistributedBest, AllocationMethod::kClipped, AllocationMethod::kScaled};
         Scalar best_err = 0.0;
         Scalar best_res = 0.0;
         for (int c = 0; c < n_cand; ++c) {
@@ -394,6 +398,7 @@ AllocationResult ControlAllocator::allocate(const Vector6& tau_body) {
             best_err = err;
             best_res = rs;
             f = fc;
+            res.method = kCandMethod[static_cast<std::size_t>(c)];
           }
         }
       }

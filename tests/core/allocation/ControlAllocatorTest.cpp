@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -21,6 +22,16 @@ namespace {
 constexpr double kLimitSlackN = 1e-12;  //!< round-off allowed on a limit [N]
 
 double maxAbs(const Vector6& v) { return v.cwiseAbs().maxCoeff(); }
+
+/// Counts of AllocationMethod values, printed with the test figures.
+struct MethodCounts {
+  std::array<int, 6> n{};
+  void add(AllocationMethod m) { ++n[static_cast<std::size_t>(m)]; }
+  void print(std::ostream& os) const {
+    os << " [unconstrained " << n[1] << ", redistributed " << n[2] << ", scaled " << n[3]
+       << ", rpi-best " << n[4] << ", clipped " << n[5] << "]";
+  }
+};
 
 /// Plain clipping of the unconstrained solution into the current box: the baseline to beat.
 double clippingError(const ControlAllocator& a, const Vector6& tau, const ThrusterVector& lo,
@@ -86,6 +97,7 @@ TEST_P(AllocatorLayouts, FeasibleWrenchIsMetExactly) {
   std::mt19937_64 rng(12345);
   int saturated = 0;
   double worst = 0.0;
+  MethodCounts methods;
   constexpr int kCases = 3000;
   for (int k = 0; k < kCases; ++k) {
     ThrusterVector lo;
@@ -100,9 +112,12 @@ TEST_P(AllocatorLayouts, FeasibleWrenchIsMetExactly) {
     ASSERT_EQ(r.faults & kFaultAllocationInfeasible, 0U) << k;
     ASSERT_LT(r.direction_error_rad, 1e-8);
     saturated += r.saturated ? 1 : 0;
+    methods.add(r.method);
   }
   std::cout << GetParam().name << ": " << saturated << "/" << kCases
-            << " feasible cases needed redistribution; worst relative wrench error " << worst << "\n";
+            << " feasible cases needed redistribution; worst relative wrench error " << worst;
+  methods.print(std::cout);
+  std::cout << "\n";
 }
 
 // Large random wrenches: limits are never exceeded and the direction error is never worse than clipping.
@@ -114,6 +129,7 @@ TEST_P(AllocatorLayouts, SaturationRespectsLimitsAndNeverLosesToClipping) {
   int saturated = 0;
   double mean_ours = 0.0;
   double mean_clip = 0.0;
+  MethodCounts methods;
   constexpr int kCases = 3000;
   for (int k = 0; k < kCases; ++k) {
     Vector6 tau;
@@ -135,11 +151,14 @@ TEST_P(AllocatorLayouts, SaturationRespectsLimitsAndNeverLosesToClipping) {
     saturated += r.saturated ? 1 : 0;
     mean_ours += r.direction_error_rad / kCases;
     mean_clip += clip / kCases;
+    methods.add(r.method);
   }
   EXPECT_GT(better, kCases / 4);
   std::cout << GetParam().name << ": saturated " << saturated << "/" << kCases << ", strictly better than "
             << "clipping on " << better << ", mean direction error " << mean_ours << " rad vs clipping "
-            << mean_clip << " rad\n";
+            << mean_clip << " rad";
+  methods.print(std::cout);
+  std::cout << "\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(Layouts, AllocatorLayouts, ::testing::ValuesIn(layouts()),
