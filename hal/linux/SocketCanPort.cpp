@@ -34,15 +34,13 @@ std::uint64_t readClockNs(clockid_t clock) {
   return static_cast<std::uint64_t>(ts.tv_sec) * kNsPerSecond + static_cast<std::uint64_t>(ts.tv_nsec);
 }
 
-/// CLOCK_REALTIME arrival stamp → CLOCK_MONOTONIC, clamped to "now" (see SocketCanPort.hpp).
-/// The realtime−monotonic offset is sampled as realtime, monotonic, realtime; a preemption between the
-/// reads would shift the result by its length, so the tightest of kOffsetSamples brackets is used.
-std::uint64_t realtimeToMonotonicNs(std::uint64_t arrival_real_ns) {
+/// realtime − monotonic [ns], sampled as realtime, monotonic, realtime: a preemption between the reads
+/// would shift the result by its length, so the tightest of kOffsetSamples brackets is used.
+std::int64_t sampleRealMinusMonoNs() {
   constexpr int kOffsetSamples = 4;
   constexpr std::uint64_t kGoodBracketNs = 20'000U;  // tighter than that: stop sampling
   std::uint64_t best_gap = ~std::uint64_t{0};
-  std::uint64_t real_mid = 0U;
-  std::uint64_t mono = 0U;
+  std::int64_t offset = 0;
   for (int i = 0; i < kOffsetSamples && best_gap > kGoodBracketNs; ++i) {
     const std::uint64_t r0 = readClockNs(CLOCK_REALTIME);
     const std::uint64_t m = readClockNs(CLOCK_MONOTONIC);
@@ -50,15 +48,10 @@ std::uint64_t realtimeToMonotonicNs(std::uint64_t arrival_real_ns) {
     const std::uint64_t gap = r1 >= r0 ? r1 - r0 : 0U;
     if (gap < best_gap) {
       best_gap = gap;
-      real_mid = r0 + gap / 2U;
-      mono = m;
+      offset = static_cast<std::int64_t>(r0 + gap / 2U) - static_cast<std::int64_t>(m);
     }
   }
-  if (arrival_real_ns >= real_mid) {
-    return mono;
-  }
-  const std::uint64_t age_ns = real_mid - arrival_real_ns;
-  return age_ns < mono ? mono - age_ns : 0U;
+  return offset;
 }
 
 bool isValidFdLength(std::uint8_t len) {
@@ -230,6 +223,7 @@ SocketCanOpenResult SocketCanPort::openSocket() {
   fd_ = fd;
   ifindex_ = ifindex;
   last_drop_count_ = 0U;
+  last_timestamp_ns_ = 0U;
   status_.link_up = true;
   status_.bus_off = false;        // unknown after (re)open: the controller reports again when it changes
   status_.error_passive = false;
@@ -355,10 +349,26 @@ IoResult SocketCanPort::receive(CanFrame& frame) {
     frame.len = std::min(in.len, max_len);
     frame.data.fill(0U);
     std::copy_n(in.data, frame.len, frame.data.begin());
-    frame.timestamp_ns = arrival_real_ns == 0U ? 0U : realtimeToMonotonicNs(arrival_real_ns);
+    frame.timestamp_ns = arrival_real_ns == 0U ? 0U : toMonotonicNs(arrival_real_ns);
     return IoResult::kOk;
   }
   return IoResult::kWouldBlock;
+}
+
+std::uint64_t SocketCanPort::toMonotonicNs(std::uint64_t arrival_real_ns) {
+  const std::uint64_t mono_now = readClockNs(CLOCK_MONOTONIC);
+  if (!offset_valid_ || mono_now - offset_sampled_ns_ >= kOffsetRefreshNs) {
+    real_minus_mono_ns_ = sampleRealMinusMonoNs();
+    offset_sampled_ns_ = mono_now;
+    offset_valid_ = true;
+  }
+  const std::int64_t converted = static_cast<std::int64_t>(arrival_real_ns) - real_minus_mono_ns_;
+  std::uint64_t t = converted > 0 ? static_cast<std::uint64_t>(converted) : 0U;
+  // Frames leave one socket queue in arrival order: keep their times in that order across an offset
+  // refresh, and never later than now.
+  t = std::min(std::max(t, last_timestamp_ns_), mono_now);
+  last_timestamp_ns_ = t;
+  return t;
 }
 
 void SocketCanPort::handleErrorFrame(std::uint32_t can_id, const std::uint8_t* data) {

@@ -13,9 +13,10 @@
 //
 // Receive timestamps: the kernel stamps frames on arrival with CLOCK_REALTIME (SO_TIMESTAMPNS). We
 // convert each one to CLOCK_MONOTONIC (hal::Clock's time base) by subtracting the realtime−monotonic
-// offset sampled (bracketed realtime/monotonic/realtime reads, tightest of a few) in the same receive()
-// call. The result is exact to the bracket width unless the realtime clock is stepped between arrival
-// and the read (an NTP slew changes it by ppm); it is clamped to never lie in the future.
+// offset, sampled from bracketed realtime/monotonic/realtime reads (tightest of a few) and refreshed
+// every kOffsetRefreshNs. Error: half the bracket (µs) plus any realtime step in the last refresh
+// interval (an NTP slew is ppm; a step — date(1), first NTP sync — lasts until the next refresh).
+// Times from one port never decrease (the socket queue is in arrival order) and never lie in the future.
 //
 // Local loopback stays on (kernel default): on vcan another process on the host sees our frames only
 // through it (rt-and-can.md §3). Our own frames are not received back (CAN_RAW_RECV_OWN_MSGS off).
@@ -37,6 +38,8 @@ class SocketCanPort final : public CanPort {
   /// Upper bound of recvmsg() calls in one receive(): error or RTR frames beyond it are left for the
   /// next call, so a flood of error frames cannot stretch one tick.
   static constexpr std::uint32_t kMaxReadsPerReceive = 16U;
+  /// How often the realtime→monotonic offset for receive timestamps is re-sampled [ns] (100 ms).
+  static constexpr std::uint64_t kOffsetRefreshNs = 100'000'000U;
 
   /// Copies the configuration; does not touch the system. Call open() next.
   explicit SocketCanPort(const SocketCanConfig& config);
@@ -72,6 +75,7 @@ class SocketCanPort final : public CanPort {
   void closeSocket();
   void markLinkDown(int sys_errno);
   void handleErrorFrame(std::uint32_t can_id, const std::uint8_t* data);
+  std::uint64_t toMonotonicNs(std::uint64_t arrival_real_ns);
 
   std::array<char, kInterfaceNameCapacity> name_{};
   std::size_t name_length_ = 0U;
@@ -91,6 +95,10 @@ class SocketCanPort final : public CanPort {
   bool attempted_ = false;      //!< last_attempt_ns_ is valid
   std::uint64_t last_attempt_ns_ = 0U;
   std::uint32_t last_drop_count_ = 0U;  //!< SO_RXQ_OVFL value last seen
+  bool offset_valid_ = false;
+  std::int64_t real_minus_mono_ns_ = 0;   //!< CLOCK_REALTIME − CLOCK_MONOTONIC [ns]
+  std::uint64_t offset_sampled_ns_ = 0U;  //!< monotonic time of that sample [ns]
+  std::uint64_t last_timestamp_ns_ = 0U;  //!< last receive time handed out [ns]
   CanPortStatus status_{};
   SocketCanDiagnostics diagnostics_{};
   SocketCanOpenResult last_open_{};
