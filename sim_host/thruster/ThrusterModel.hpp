@@ -26,9 +26,9 @@ enum class ThrusterDynamics : std::uint8_t {
 struct ThrusterModelParams {
   core::ThrusterParams thruster{};  //!< curve, limits, direction (geometry is used by the caller's B)
   ThrusterDynamics dynamics = ThrusterDynamics::kFirstOrder;
-  /// First-order time constant [s]; ≤ 0 behaves like kStatic. Default: a placeholder of the order of the
-  /// slow pole of von Benzon's K(s) (s ≈ −13.2 rad/s → 0.076 s); set it from the vehicle config.
-  Scalar time_constant_s = 0.076;
+  /// First-order time constant [s]; ≤ 0 behaves like kStatic. Default: the 63 % rise time of von Benzon's
+  /// K(s) step response (≈ 20 ms, ThrusterModelTest); set it from the vehicle config.
+  Scalar time_constant_s = 0.02;
   /// ESC failsafe [s]: target thrust is zero when now − t_last_command > this; ≤ 0 disables the timeout.
   /// Default: a placeholder of 100 control periods at 1 kHz; set it from the vehicle config.
   Scalar command_timeout_s = 0.1;
@@ -47,8 +47,8 @@ class ThrusterModel {
   [[nodiscard]] Scalar targetThrust(Scalar now_s) const;
 
   /// Advance the dynamics over [now_s, now_s + dt_s] with the target evaluated at now_s and held (ZOH);
-  /// returns the thrust at now_s + dt_s [N], clamped to the curve's range [minThrust, maxThrust] (the
-  /// third-order K(s) overshoots; a propeller cannot exceed its full-command thrust). O(1); a change of dt_s
+  /// returns the thrust at now_s + dt_s [N], clamped to the curve's range [minThrust, maxThrust] (a guard:
+  /// K(s) has an oscillatory pair, and a propeller cannot exceed its full-command thrust). O(1); a change of dt_s
   /// recomputes the 4×4 discretisation (bounded, no allocation).
   Scalar step(Scalar now_s, Scalar dt_s);
 
