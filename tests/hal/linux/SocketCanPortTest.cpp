@@ -293,6 +293,15 @@ TEST_F(SocketCanPortTest, SupervisionNoticesARecreatedInterfaceWithoutTraffic) {
   expectSameFrame(f, got);
 }
 
+TEST_F(SocketCanPortTest, WaitReadableWakesForAFrameAndTimesOutWithout) {
+  EXPECT_FALSE(b_.waitReadable(20'000'000U)) << "nothing pending";
+  ASSERT_EQ(a_.send(makeFrame(0x13U, 1U)), IoResult::kOk);
+  EXPECT_TRUE(b_.waitReadable(2'000'000'000U));
+  CanFrame got;
+  EXPECT_EQ(b_.receive(got), IoResult::kOk);
+  EXPECT_EQ(b_.receive(got), IoResult::kWouldBlock) << "receive() itself never waits";
+}
+
 TEST_F(SocketCanPortTest, ClosedPortStaysClosed) {
   a_.close();
   EXPECT_FALSE(a_.poll(10'000'000'000U));
