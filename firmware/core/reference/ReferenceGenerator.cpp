@@ -46,7 +46,7 @@ ReferenceSample ReferenceGenerator::peek() const {
 }
 
 ReferenceSample ReferenceGenerator::step() {
-  const ReferenceSample sample = peek();
+  ReferenceSample sample = peek();  // not const: returned by move
   const Vector6 u = input();
   for (std::size_t i = 0; i < filters_.size(); ++i) {
     filters_[i].step(u(static_cast<int>(i)));

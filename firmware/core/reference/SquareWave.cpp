@@ -22,7 +22,8 @@ Scalar SquareWave::unitWave(Scalar cycles) {
 Vector6 SquareWave::level(Scalar t_s) const {
   Vector6 out;
   for (int i = 0; i < kDof; ++i) {
-    out(i) = params_.offset(i) + params_.amplitude(i) * unitWave((t_s + params_.phase_s(i)) / params_.period_s(i));
+    out(i) =
+        params_.offset(i) + params_.amplitude(i) * unitWave((t_s + params_.phase_s(i)) / params_.period_s(i));
   }
   return out;
 }

@@ -79,7 +79,9 @@ void ThirdOrderFilter::init(Scalar bandwidth_rad_s, Scalar dt_s, Scalar initial_
   reset(initial_value);
 }
 
-void ThirdOrderFilter::reset(Scalar value) { x_ = Vector3(value, 0.0, 0.0); }
+void ThirdOrderFilter::reset(Scalar value) {
+  x_ = Vector3(value, 0.0, 0.0);
+}
 
 void ThirdOrderFilter::step(Scalar input) {
   // x' = Φx + Γu written as x' = e₁u + Φ(x − e₁u), identical because Γ = (I − Φ)e₁ (see header).

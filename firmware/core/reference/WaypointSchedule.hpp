@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 
 #include "core/Types.hpp"
 #include "core/reference/ReferenceParams.hpp"
@@ -24,7 +25,9 @@ class WaypointSchedule {
   [[nodiscard]] Vector6 targetAt(Scalar t_s, const Vector6& fallback) const;
 
   [[nodiscard]] int count() const { return count_; }
-  [[nodiscard]] Scalar totalDwellS() const { return count_ > 0 ? end_s_[static_cast<std::size_t>(count_ - 1)] : 0.0; }
+  [[nodiscard]] Scalar totalDwellS() const {
+    return count_ > 0 ? end_s_[static_cast<std::size_t>(count_ - 1)] : 0.0;
+  }
 
  private:
   WaypointListParams params_{};

@@ -18,7 +18,7 @@ namespace auv::core {
 namespace {
 
 // Peaks of the unit-step response of ω³/(s+ω)³ (analytic): ẏ at ωt = 2, ÿ at ωt = 2 − √2, ⃛y at t = 0⁺.
-const Scalar kPeakRatePerOmega = 2.0 * std::exp(-2.0);                                   // 0.2707
+const Scalar kPeakRatePerOmega = 2.0 * std::exp(-2.0);                                          // 0.2707
 const Scalar kPeakAccelPerOmega2 = std::exp(-(2.0 - std::sqrt(2.0))) * (std::sqrt(2.0) - 1.0);  // 0.2306
 
 struct Recording {
@@ -39,12 +39,18 @@ Recording run(const ReferenceParams& params, const Vector6& initial_eta, int ste
   return r;
 }
 
-std::size_t idx(int k) { return static_cast<std::size_t>(k); }
+std::size_t idx(int k) {
+  return static_cast<std::size_t>(k);
+}
 
 /// k is an edge sample when the input held from t_k differs from the one held before it.
-bool isEdge(const Recording& r, int k, int dof) { return k > 0 && r.inputs[idx(k)](dof) != r.inputs[idx(k - 1)](dof); }
+bool isEdge(const Recording& r, int k, int dof) {
+  return k > 0 && r.inputs[idx(k)](dof) != r.inputs[idx(k - 1)](dof);
+}
 
-ReferenceParams paper() { return paperSquareWaveDefaults(); }
+ReferenceParams paper() {
+  return paperSquareWaveDefaults();
+}
 
 constexpr int kPaperSteps = 200000;  // 200 s at 1 kHz: several edges of every DOF (shortest half period 20 s)
 
@@ -76,9 +82,10 @@ TEST(ReferenceGeneratorTest, PositionRateAccelerationAreMutuallyConsistent) {
   for (int i = 0; i < kDof; ++i) {
     const Scalar w = p.filter.bandwidth_rad_s(i);
     const Scalar du_max = 2.0 * p.square.amplitude(i);
-    const Scalar round = 1e-12;                                               // rounding of the quotient
+    const Scalar round = 1e-12;                                                // rounding of the quotient
     const Scalar tol_rate = dt * dt / 6.0 * 1.2 * w * w * w * du_max + round;  // |η⃛| ≤ ω³Δu
-    const Scalar tol_accel_smooth = dt * dt / 6.0 * 1.2 * 3.0 * w * w * w * w * du_max + round;  // |η⁗| ≤ 3ω⁴Δu
+    const Scalar tol_accel_smooth =
+        dt * dt / 6.0 * 1.2 * 3.0 * w * w * w * w * du_max + round;  // |η⁗| ≤ 3ω⁴Δu
     const Scalar tol_accel_edge = dt / 4.0 * 1.2 * w * w * w * du_max + tol_accel_smooth;
     Scalar worst_rate = 0.0;
     Scalar worst_accel = 0.0;
@@ -113,8 +120,9 @@ TEST(ReferenceGeneratorTest, FiniteDifferenceErrorShrinksAsDtSquared) {
     const Recording r = run(p, Vector6::Zero(), steps);
     Scalar e = 0.0;
     for (int k = 1; k + 1 < steps; ++k) {
-      e = std::max(e, std::abs((r.samples[idx(k + 1)].eta_d(kX) - r.samples[idx(k - 1)].eta_d(kX)) / (2.0 * dt) -
-                               r.samples[idx(k)].eta_d_dot(kX)));
+      e = std::max(e,
+                   std::abs((r.samples[idx(k + 1)].eta_d(kX) - r.samples[idx(k - 1)].eta_d(kX)) / (2.0 * dt) -
+                            r.samples[idx(k)].eta_d_dot(kX)));
     }
     return e;
   };
@@ -141,7 +149,8 @@ TEST(ReferenceGeneratorTest, SignalsAreContinuousAcrossEdgesWhileTheInputSteps) 
       const Scalar input_jump = std::abs(r.inputs[idx(k)](i) - r.inputs[idx(k - 1)](i));
       EXPECT_NEAR(input_jump, du, 1e-12);  // the square wave itself steps by 2·amplitude
       EXPECT_LE(std::abs(after.eta_d(i) - before.eta_d(i)), 1.05 * kPeakRatePerOmega * w * du * dt);
-      EXPECT_LE(std::abs(after.eta_d_dot(i) - before.eta_d_dot(i)), 1.05 * kPeakAccelPerOmega2 * w * w * du * dt);
+      EXPECT_LE(std::abs(after.eta_d_dot(i) - before.eta_d_dot(i)),
+                1.05 * kPeakAccelPerOmega2 * w * w * du * dt);
       EXPECT_LE(std::abs(after.eta_d_ddot(i) - before.eta_d_ddot(i)), 1.05 * w * w * w * du * dt);
       // η⃛ is what jumps: the change of slope of η̈ across the edge is ω³·Δu.
       const Scalar jerk_after = (after.eta_d_ddot(i) - before.eta_d_ddot(i)) / dt;
@@ -190,8 +199,8 @@ TEST(ReferenceGeneratorTest, AgreesWithFineStepRk4OfTheContinuousFilter) {
     for (int i = 0; i < kDof; ++i) {
       const Vector3 gen(s.eta_d(i), s.eta_d_dot(i), s.eta_d_ddot(i));
       worst(i) = std::max(worst(i), (gen - x[static_cast<std::size_t>(i)]).cwiseAbs().maxCoeff());
-      x[static_cast<std::size_t>(i)] =
-          test::rk4Interval(x[static_cast<std::size_t>(i)], r.inputs[idx(k)](i), p.filter.bandwidth_rad_s(i), p.dt_s, 4);
+      x[static_cast<std::size_t>(i)] = test::rk4Interval(x[static_cast<std::size_t>(i)], r.inputs[idx(k)](i),
+                                                         p.filter.bandwidth_rad_s(i), p.dt_s, 4);
     }
   }
   for (int i = 0; i < kDof; ++i) {
@@ -214,7 +223,8 @@ TEST(ReferenceGeneratorTest, PaperDefaultsHaveTheDocumentedPeaks) {
     const Scalar w = p.filter.bandwidth_rad_s(i);
     const Scalar du = 2.0 * p.square.amplitude(i);
     EXPECT_NEAR(peak_rate(i), kPeakRatePerOmega * w * du, 0.01 * kPeakRatePerOmega * w * du) << "dof " << i;
-    EXPECT_NEAR(peak_accel(i), kPeakAccelPerOmega2 * w * w * du, 0.01 * kPeakAccelPerOmega2 * w * w * du) << "dof " << i;
+    EXPECT_NEAR(peak_accel(i), kPeakAccelPerOmega2 * w * w * du, 0.01 * kPeakAccelPerOmega2 * w * w * du)
+        << "dof " << i;
   }
   EXPECT_NEAR(peak_rate(kX), 0.54, 0.01);     // [m/s]
   EXPECT_NEAR(peak_accel(kX), 0.23, 0.005);   // [m/s²]
@@ -286,7 +296,8 @@ TEST(ReferenceGeneratorTest, HoldModeGoesSmoothlyToTheHoldPose) {
   EXPECT_LT((r.samples.back().eta_d - p.hold_eta).cwiseAbs().maxCoeff(), 1e-12);
   for (std::size_t k = 0; k < r.samples.size(); ++k) {
     // Critically damped from rest: monotone towards the target, never beyond it.
-    ASSERT_TRUE(((r.samples[k].eta_d.array() * p.hold_eta.array().sign()) <= p.hold_eta.array().abs() + 1e-15).all());
+    ASSERT_TRUE(
+        ((r.samples[k].eta_d.array() * p.hold_eta.array().sign()) <= p.hold_eta.array().abs() + 1e-15).all());
   }
 }
 
@@ -324,10 +335,15 @@ TEST(ReferenceGeneratorTest, IsBitIdenticalWhenRunTwice) {
   const Recording a = run(paper(), Vector6::Constant(0.1), 50000);
   const Recording b = run(paper(), Vector6::Constant(0.1), 50000);
   ASSERT_EQ(a.samples.size(), b.samples.size());
+  // Bit-identical, not just ==: memcmp also tells −0 from +0 (intentional object-representation compare).
+  auto same_bits = [](const Vector6& x, const Vector6& y) {
+    // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
+    return std::memcmp(x.data(), y.data(), sizeof(Vector6)) == 0;
+  };
   for (std::size_t k = 0; k < a.samples.size(); ++k) {
-    ASSERT_EQ(std::memcmp(a.samples[k].eta_d.data(), b.samples[k].eta_d.data(), sizeof(Vector6)), 0);
-    ASSERT_EQ(std::memcmp(a.samples[k].eta_d_dot.data(), b.samples[k].eta_d_dot.data(), sizeof(Vector6)), 0);
-    ASSERT_EQ(std::memcmp(a.samples[k].eta_d_ddot.data(), b.samples[k].eta_d_ddot.data(), sizeof(Vector6)), 0);
+    ASSERT_TRUE(same_bits(a.samples[k].eta_d, b.samples[k].eta_d)) << k;
+    ASSERT_TRUE(same_bits(a.samples[k].eta_d_dot, b.samples[k].eta_d_dot)) << k;
+    ASSERT_TRUE(same_bits(a.samples[k].eta_d_ddot, b.samples[k].eta_d_ddot)) << k;
   }
 }
 
@@ -353,8 +369,15 @@ TEST(ReferenceGeneratorTest, EachDofIsIndependentOfTheOthers) {
     }
   }
   EXPECT_TRUE(pitch_differs);
-  // The defaults really differ per DOF: no two DOFs share an edge pattern at t = 30 s … 31 s (x edge).
-  EXPECT_NE(ra.inputs[30001](kX) * ra.inputs[29999](kX), ra.inputs[30001](kY) * ra.inputs[29999](kY) + 1.0);
+  // The defaults really differ per DOF (paper §5): distinct periods, and distinct amplitudes per unit.
+  for (int i = 0; i < kDof; ++i) {
+    for (int j = i + 1; j < kDof; ++j) {
+      EXPECT_NE(a.square.period_s(i), a.square.period_s(j)) << i << " " << j;
+      if ((i < 3) == (j < 3)) {
+        EXPECT_NE(a.square.amplitude(i), a.square.amplitude(j)) << i << " " << j;
+      }
+    }
+  }
 }
 
 TEST(ReferenceGeneratorTest, AnglesAreNotWrapped) {

@@ -15,19 +15,25 @@ std::atomic<long> g_allocations{0};
 
 void* operator new(std::size_t size) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) {
+  if (void* p =
+          std::malloc(size == 0 ? 1 : size)) {  // NOLINT(cppcoreguidelines-no-malloc): this is operator new
     return p;
   }
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+  std::free(p);  // NOLINT(cppcoreguidelines-no-malloc): this is operator delete
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);  // NOLINT(cppcoreguidelines-no-malloc): this is operator delete
+}
 
 namespace auv::core {
 namespace {
 
 TEST(ReferenceNoHeapTest, InitStepAndHoldAtDoNotAllocate) {
-  for (const ReferenceMode mode : {ReferenceMode::kSquareWave, ReferenceMode::kWaypoints, ReferenceMode::kHold}) {
+  for (const ReferenceMode mode :
+       {ReferenceMode::kSquareWave, ReferenceMode::kWaypoints, ReferenceMode::kHold}) {
     ReferenceParams p = paperSquareWaveDefaults();
     p.mode = mode;
     p.waypoints.count = 2;
@@ -40,7 +46,8 @@ TEST(ReferenceNoHeapTest, InitStepAndHoldAtDoNotAllocate) {
     Scalar sink = 0.0;
     for (int k = 0; k < 20000; ++k) {
       const ReferenceSample s = gen.step();
-      sink += s.eta_d.sum() + s.eta_d_dot.sum() + s.eta_d_ddot.sum() + gen.input().sum() + gen.peek().eta_d.sum();
+      sink +=
+          s.eta_d.sum() + s.eta_d_dot.sum() + s.eta_d_ddot.sum() + gen.input().sum() + gen.peek().eta_d.sum();
       if (k == 10000) {
         gen.holdAt(Vector6::Constant(0.5));
       }

@@ -21,8 +21,8 @@ struct Case {
 };
 
 // h = ω·dt from 2.5e-4 (the default filter at 1 kHz) to 6 (coarse step, where a short series would fail).
-constexpr std::array<Case, 7> kCases{{{0.25, 0.001}, {0.5, 0.001}, {1.0, 0.01}, {2.0, 0.25}, {0.5, 2.0}, {3.0, 1.5},
-                                      {40.0, 0.15}}};
+constexpr std::array<Case, 7> kCases{
+    {{0.25, 0.001}, {0.5, 0.001}, {1.0, 0.01}, {2.0, 0.25}, {0.5, 2.0}, {3.0, 1.5}, {40.0, 0.15}}};
 
 TEST(ThirdOrderFilterTest, PhiAndGammaEqualTheMatrixExponential) {
   for (const Case& c : kCases) {
@@ -32,11 +32,13 @@ TEST(ThirdOrderFilterTest, PhiAndGammaEqualTheMatrixExponential) {
     for (int r = 0; r < 3; ++r) {
       for (int k = 0; k < 3; ++k) {
         const Scalar expected = static_cast<Scalar>(ref(r, k));
-        EXPECT_NEAR(phi(r, k), expected, 1e-14 * (1.0 + std::abs(expected))) << "w=" << c.w_rad_s << " dt=" << c.dt_s;
+        EXPECT_NEAR(phi(r, k), expected, 1e-14 * (1.0 + std::abs(expected)))
+            << "w=" << c.w_rad_s << " dt=" << c.dt_s;
       }
       // Γ entry by entry to 1e-12 *relative*: Γ₁ ≈ h³/6 is ~1e-12 at 1 kHz and must keep its digits.
       const Scalar expected = static_cast<Scalar>(ref(r, 3));
-      EXPECT_NEAR(gamma(r), expected, 1e-12 * std::abs(expected)) << "row " << r << " w=" << c.w_rad_s << " dt=" << c.dt_s;
+      EXPECT_NEAR(gamma(r), expected, 1e-12 * std::abs(expected))
+          << "row " << r << " w=" << c.w_rad_s << " dt=" << c.dt_s;
     }
   }
 }
@@ -78,7 +80,8 @@ TEST(ThirdOrderFilterTest, AgreesWithFineStepRk4OfTheOdeForAHeldInput) {
     const int substeps = std::max(20, static_cast<int>(std::ceil(c.w_rad_s * c.dt_s / 1e-3)));
     Scalar worst = 0.0;
     for (int k = 0; k < steps; ++k) {
-      const Scalar u = ((k / 1500) % 3 == 0 ? 1.7 : ((k / 1500) % 3 == 1 ? -0.9 : 0.25)) + 0.01 * ((k / 97) % 5);
+      const Scalar u =
+          ((k / 1500) % 3 == 0 ? 1.7 : ((k / 1500) % 3 == 1 ? -0.9 : 0.25)) + 0.01 * ((k / 97) % 5);
       const Vector3 scale(1.0, c.w_rad_s, c.w_rad_s * c.w_rad_s);
       worst = std::max(worst, ((f.state() - rk).cwiseQuotient(scale)).cwiseAbs().maxCoeff());
       f.step(u);
