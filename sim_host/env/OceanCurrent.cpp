@@ -28,9 +28,9 @@ void OceanCurrent::init(const OceanCurrentParams& params) {
   if (params_.mode == CurrentMode::kGaussMarkov) {
     params_.speed_m_s = std::clamp(params_.speed_m_s, params_.speed_min_m_s, params_.speed_max_m_s);
   }
-  state_.speed_m_s = params_.speed_m_s;
+  state_.speed_mps = params_.speed_m_s;
   state_.direction_rad = params_.direction_rad;
-  state_.vertical_m_s = params_.vertical_m_s;
+  state_.heave_mps = params_.vertical_m_s;
   rng_.reseed(params_.seed);
   last_time_s_ = 0.0;
   started_ = false;
@@ -50,13 +50,13 @@ void OceanCurrent::advance(Scalar t_s) {
   if (params_.mode != CurrentMode::kGaussMarkov) {
     return;
   }
-  const Scalar speed = gaussMarkovStep(state_.speed_m_s, params_.speed_m_s,
+  const Scalar speed = gaussMarkovStep(state_.speed_mps, params_.speed_m_s,
                                        params_.speed_time_constant_s, params_.speed_sigma_m_s, dt_s, rng_);
   const Scalar direction =
       gaussMarkovStep(state_.direction_rad, params_.direction_rad, params_.direction_time_constant_s,
                       params_.direction_sigma_rad, dt_s, rng_);
   const Scalar max_dev = params_.direction_max_deviation_rad;
-  state_.speed_m_s = std::clamp(speed, params_.speed_min_m_s, params_.speed_max_m_s);
+  state_.speed_mps = std::clamp(speed, params_.speed_min_m_s, params_.speed_max_m_s);
   state_.direction_rad =
       std::clamp(direction, params_.direction_rad - max_dev, params_.direction_rad + max_dev);
 }
@@ -66,15 +66,15 @@ Vector3 OceanCurrent::sample(Scalar t_s) {
   return ned();
 }
 
-MssCurrent OceanCurrent::sampleMss(Scalar t_s) {
+NpsCurrent OceanCurrent::sampleMss(Scalar t_s) {
   advance(t_s);
   return state_;
 }
 
 Vector3 OceanCurrent::ned() const { return toNed(state_); }
 
-Vector3 OceanCurrent::toNed(const MssCurrent& c) {
-  return {c.speed_m_s * std::cos(c.direction_rad), c.speed_m_s * std::sin(c.direction_rad), c.vertical_m_s};
+Vector3 OceanCurrent::toNed(const NpsCurrent& c) {
+  return {c.speed_mps * std::cos(c.direction_rad), c.speed_mps * std::sin(c.direction_rad), c.heave_mps};
 }
 
 }  // namespace auv::sim

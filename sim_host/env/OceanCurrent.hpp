@@ -1,13 +1,15 @@
 // OceanCurrent.hpp — the water current the plant sees (SPEC §3): constant, or slowly varying with a
 // first-order Gauss–Markov process on speed and direction (Fossen 2021 §10.3, ocean currents: V̇_c + μ V_c = w with
 // V_min ≤ V_c ≤ V_max; here mean-reverting around a mean speed/direction), seeded and bounded.
-// Outputs both the NED vector (BlueRov2Heavy) and MSS's (V_c, β_Vc, w_c) form (NPS AUV model).
+// Outputs both the NED vector (BlueRov2Heavy) and MSS's (V_c, β_Vc, w_c) form, NpsCurrent (NPS AUV model).
+// Note: MSS applies w_c along BODY z, the NED vector puts it along NED down; equal when level.
 #pragma once
 
 #include <cstdint>
 
 #include "core/Types.hpp"
 #include "sim_host/env/GaussianRng.hpp"
+#include "sim_host/plant/NpsAuvTypes.hpp"
 
 namespace auv::sim {
 
@@ -16,14 +18,6 @@ using core::Vector3;
 enum class CurrentMode : std::uint8_t {
   kConstant,     //!< speed, direction, vertical fixed
   kGaussMarkov,  //!< speed and direction follow bounded first-order Gauss–Markov processes
-};
-
-/// MSS/npsauv.m current arguments: horizontal speed V_c [m/s], direction β_Vc [rad] (NED, the direction the
-/// water flows towards, from North towards East), w_c [m/s] (positive down).
-struct MssCurrent {
-  Scalar speed_m_s = 0.0;
-  Scalar direction_rad = 0.0;
-  Scalar vertical_m_s = 0.0;
 };
 
 struct OceanCurrentParams {
@@ -53,21 +47,21 @@ class OceanCurrent {
   /// [V_c cos β_Vc, V_c sin β_Vc, w_c]. Same seed and same sample times → same values. O(1).
   Vector3 sample(Scalar t_s);
 
-  /// As sample(t_s), in MSS form.
-  MssCurrent sampleMss(Scalar t_s);
+  /// As sample(t_s), in MSS form (V_c [m/s], β_Vc [rad] towards which the water flows, w_c [m/s]).
+  NpsCurrent sampleMss(Scalar t_s);
 
   /// Current state without advancing.
-  [[nodiscard]] const MssCurrent& mss() const { return state_; }
+  [[nodiscard]] const NpsCurrent& mss() const { return state_; }
   [[nodiscard]] Vector3 ned() const;
 
-  /// NED vector of an MSS-form current.
-  [[nodiscard]] static Vector3 toNed(const MssCurrent& c);
+  /// NED vector of an MSS-form current: [V_c cos β_Vc, V_c sin β_Vc, w_c].
+  [[nodiscard]] static Vector3 toNed(const NpsCurrent& c);
 
  private:
   void advance(Scalar t_s);
 
   OceanCurrentParams params_{};
-  MssCurrent state_{};
+  NpsCurrent state_{};
   GaussianRng rng_{};
   Scalar last_time_s_ = 0.0;
   bool started_ = false;

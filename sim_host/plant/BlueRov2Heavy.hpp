@@ -35,7 +35,7 @@ class BlueRov2Heavy {
   /// M = M_RB + M_A = diag(m − X_u̇, m − Y_v̇, m − Z_ẇ, I_x − K_ṗ, I_y − M_q̇, I_z − N_ṙ) (constant, SPD).
   [[nodiscard]] const Matrix6& massMatrix() const { return mass_; }
   /// M⁻¹ (diagonal, precomputed).
-  [[nodiscard]] const Matrix6& inverseMassMatrix() const { return mass_inverse_; }
+  [[nodiscard]] const Matrix6& massMatrixInverse() const { return mass_inverse_; }
 
   /// Rigid-body Coriolis/centripetal matrix, Fossen's standard form for r_g = 0:
   /// C_RB(ν) = [0, −m S(ν₁); −m S(ν₁), −S(I_b ν₂)]. Skew-symmetric.

@@ -26,11 +26,11 @@ TEST(OceanCurrent, ConstantCurrentInNedAndMssForm) {
     EXPECT_NEAR(v.y(), 0.3, 1e-16);
     EXPECT_EQ(v.z(), 0.01);
   }
-  const MssCurrent m = c.sampleMss(20.0);
-  EXPECT_EQ(m.speed_m_s, 0.3);
+  const NpsCurrent m = c.sampleMss(20.0);
+  EXPECT_EQ(m.speed_mps, 0.3);
   EXPECT_EQ(m.direction_rad, 0.5 * kPi);
-  EXPECT_EQ(m.vertical_m_s, 0.01);
-  const Vector3 ne = OceanCurrent::toNed(MssCurrent{0.2, -0.25 * kPi, 0.0});
+  EXPECT_EQ(m.heave_mps, 0.01);
+  const Vector3 ne = OceanCurrent::toNed(NpsCurrent{0.2, -0.25 * kPi, 0.0});
   EXPECT_NEAR(ne.x(), 0.2 / std::sqrt(2.0), 1e-15);
   EXPECT_NEAR(ne.y(), -0.2 / std::sqrt(2.0), 1e-15);
 }
@@ -78,17 +78,17 @@ TEST(OceanCurrent, GaussMarkovStaysWithinBoundsAndVariesSlowly) {
   Scalar b_min = 1e9;
   Scalar b_max = -1e9;
   Scalar largest_speed_step = 0.0;
-  MssCurrent previous = c.sampleMss(0.0);
-  EXPECT_EQ(previous.speed_m_s, p.speed_m_s);  // starts at the mean
+  NpsCurrent previous = c.sampleMss(0.0);
+  EXPECT_EQ(previous.speed_mps, p.speed_m_s);  // starts at the mean
   for (int i = 1; i <= 100000; ++i) {  // 10⁴ s ≈ 170 time constants
-    const MssCurrent m = c.sampleMss(dt * i);
-    v_min = std::min(v_min, m.speed_m_s);
-    v_max = std::max(v_max, m.speed_m_s);
+    const NpsCurrent m = c.sampleMss(dt * i);
+    v_min = std::min(v_min, m.speed_mps);
+    v_max = std::max(v_max, m.speed_mps);
     b_min = std::min(b_min, m.direction_rad);
     b_max = std::max(b_max, m.direction_rad);
-    largest_speed_step = std::max(largest_speed_step, std::abs(m.speed_m_s - previous.speed_m_s));
+    largest_speed_step = std::max(largest_speed_step, std::abs(m.speed_mps - previous.speed_mps));
     const Vector3 v = c.ned();
-    EXPECT_NEAR(std::hypot(v.x(), v.y()), m.speed_m_s, 1e-15);
+    EXPECT_NEAR(std::hypot(v.x(), v.y()), m.speed_mps, 1e-15);
     previous = m;
   }
   EXPECT_GE(v_min, p.speed_min_m_s);
@@ -116,7 +116,7 @@ TEST(OceanCurrent, GaussMarkovHasTheConfiguredStatisticsInsideWideBounds) {
   Scalar sum = 0.0;
   Scalar sum_sq = 0.0;
   for (int i = 0; i < n; ++i) {
-    const Scalar v = c.sampleMss(dt * i).speed_m_s;
+    const Scalar v = c.sampleMss(dt * i).speed_mps;
     sum += v;
     sum_sq += v * v;
   }

@@ -48,7 +48,7 @@ TEST(BlueRov2Heavy, MassMatrixIsSymmetricPositiveDefiniteWithTableValues) {
     EXPECT_NEAR(m(i, i), expected[i], 1e-12) << "DOF " << i;
   }
   EXPECT_NEAR((m - Matrix6(m.diagonal().asDiagonal())).norm(), 0.0, 0.0);
-  EXPECT_TRUE((rov.inverseMassMatrix() * m).isApprox(Matrix6::Identity(), 1e-15));
+  EXPECT_TRUE((rov.massMatrixInverse() * m).isApprox(Matrix6::Identity(), 1e-15));
 }
 
 TEST(BlueRov2Heavy, CoriolisIsSkewSymmetricAndDoesNoWork) {
@@ -88,7 +88,7 @@ TEST(BlueRov2Heavy, CoriolisHasFossenSigns) {
 TEST(BlueRov2Heavy, KineticEnergyIsConservedWithoutDampingAndRestoring) {
   const BlueRov2Heavy rov;
   const Matrix6& m = rov.massMatrix();
-  const Matrix6& m_inv = rov.inverseMassMatrix();
+  const Matrix6& m_inv = rov.massMatrixInverse();
   // Only the inertial terms: M ν̇ = −C(ν) ν.
   const auto f = [&](Scalar /*t*/, const Vector6& nu) -> Vector6 {
     const Vector6 rhs = -(rov.coriolis(nu) * nu);
@@ -179,7 +179,7 @@ TEST(BlueRov2Heavy, NuDotIsAffineInTauWithSlopeInverseMass) {
     const Vector3 current = randomVector(rng, 0.3).head<3>();
     const Vector6 base = rov.nuDot(eta, nu, Vector6::Zero(), current);
     const Vector6 forced = rov.nuDot(eta, nu, tau, current);
-    const Vector6 slope = rov.inverseMassMatrix() * tau;
+    const Vector6 slope = rov.massMatrixInverse() * tau;
     EXPECT_LT((forced - base - slope).norm(), 1e-12 * (1.0 + slope.norm()));
   }
 }
@@ -204,7 +204,7 @@ TEST(BlueRov2Heavy, RelativeVelocityFormEqualsAbsoluteForm) {
     nu_c_dot.head<3>() = -nu.tail<3>().cross(nu_c.head<3>());
     const Vector6 rhs = tau - rov.rigidBodyCoriolis(nu) * nu - rov.addedMassCoriolis(nu_r) * nu_r -
                         rov.damping(nu_r) * nu_r - rov.restoring(eta) + m_a * nu_c_dot;
-    const Vector6 expected = rov.inverseMassMatrix() * rhs;
+    const Vector6 expected = rov.massMatrixInverse() * rhs;
     const Vector6 got = rov.nuDot(eta, nu, tau, current);
     EXPECT_LT((got - expected).norm(), 1e-12 * (1.0 + expected.norm())) << "sample " << k;
   }
