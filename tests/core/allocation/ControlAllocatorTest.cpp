@@ -11,6 +11,7 @@
 #include <iostream>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "AllocationTestLayouts.hpp"
 #include "core/allocation/ThrustCurve.hpp"
@@ -68,6 +69,8 @@ struct LayoutCase {
   ThrusterLayout layout;
   double rate_n_per_s;
 };
+
+void PrintTo(const LayoutCase& c, std::ostream* os) { *os << c.name; }
 
 std::vector<LayoutCase> layouts() {
   return {{"BlueRov2HeavyT200", test::blueRov2Heavy(), 0.0},

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <ostream>
 
 namespace auv::core {
 namespace {
@@ -33,6 +34,11 @@ struct CurveCase {
   double deadband;
   double sign;
 };
+
+void PrintTo(const CurveCase& c, std::ostream* os) {
+  *os << (c.kind == ThrustCurveKind::kT200 ? "T200" : "quadratic") << " +" << c.fwd_n << "/-" << c.rev_n
+      << " N, db " << c.deadband << ", sign " << c.sign;
+}
 
 class CurveRoundTrip : public ::testing::TestWithParam<CurveCase> {};
 

@@ -3,7 +3,9 @@
 // allocator uses do not touch the heap (Eigen's runtime no-malloc switch, defined for this TU).
 // Release builds define NDEBUG, which would silence eigen_assert and with it the no-malloc check.
 #undef NDEBUG
+#ifndef EIGEN_RUNTIME_NO_MALLOC
 #define EIGEN_RUNTIME_NO_MALLOC
+#endif
 #include "core/allocation/ThrusterEffectiveness.hpp"
 
 #include <gtest/gtest.h>
