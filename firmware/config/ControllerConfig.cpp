@@ -104,14 +104,15 @@ bool readInit(TomlReader& root, core::NnControllerParams& p) {
 
 void readControllerConfig(TomlReader& reader, core::NnControllerParams& out) {
   core::NnControllerParams& p = out;
-  reader.readEnum("mode", p.mode, Presence::kRequired, kModeNames);
+  const bool mode_ok = reader.readEnum("mode", p.mode, Presence::kRequired, kModeNames);
 
   int hidden = core::kNnHidden;
   if (reader.readInt("hidden_units", hidden, Presence::kOptional, 1, kMaxHiddenUnitsInFile) &&
       hidden != core::kNnHidden) {
     reader.error("hidden_units", "must equal the compile-time hidden-layer size kNnHidden = " +
                                      std::to_string(core::kNnHidden) + ", got " + std::to_string(hidden) +
-                                     " (N_h is fixed at build time: core/nn/NnParams.hpp)");
+                                     " (N_h is fixed at build time: core/nn/NnParams.hpp)" +
+                                     reader.lineOf("hidden_units"));
   }
   reader.readDouble("dt_s", p.dt_s, Presence::kOptional, NumberCheck::leftOpen(0.0, kMaxControllerStep_s));
 
@@ -120,9 +121,10 @@ void readControllerConfig(TomlReader& reader, core::NnControllerParams& out) {
   readRobust(reader, p);
   readInputScale(reader, p);
   const bool init_ok = readInit(reader, p);
-  if (init_ok && p.mode == core::ControllerMode::kNn && p.init_v_range == 0.0 && p.init_w_range == 0.0) {
+  if (mode_ok && init_ok && p.mode == core::ControllerMode::kNn && p.init_v_range == 0.0 && p.init_w_range == 0.0) {
     reader.error("init", "v_range and w_range are both 0: with zero V̂ and Ŵ every hidden unit gets the same "
-                         "update and they stay identical forever (SPEC §2.1); randomise at least one");
+                         "update and they stay identical forever (SPEC §2.1); randomise at least one" +
+                             reader.lineOf("init"));
   }
   reader.finish();
 }

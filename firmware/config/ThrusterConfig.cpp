@@ -29,7 +29,7 @@ void readThruster(TomlReader& t, core::ThrusterParams& p, std::string& name) {
     if (sign == 1.0 || sign == -1.0) {
       p.direction_sign = sign;
     } else {
-      t.error("direction_sign", "must be +1 or -1, got " + formatNumber(sign));
+      t.error("direction_sign", "must be +1 or -1, got " + formatNumber(sign) + t.lineOf("direction_sign"));
     }
   }
   t.readDouble("max_forward_thrust_n", p.max_forward_thrust_n, Presence::kRequired, NumberCheck::positive());
@@ -76,8 +76,8 @@ void checkRank(TomlReader& root, const core::ThrusterLayout& layout) {
     sv += (i == 0 ? "" : ", ") + formatNumber(svd.singularValues()(i));
   }
   root.error("thruster", "effectiveness matrix has rank " + std::to_string(rank) + " < 6 with " +
-                             std::to_string(layout.count) +
-                             " thrusters: some wrench directions cannot be produced (singular values " + sv +
+                             std::to_string(layout.count) + (layout.count == 1 ? " thruster" : " thrusters") +
+                             ": some wrench directions cannot be produced (singular values " + sv +
                              "; relative tolerance " + formatNumber(core::kEffectivenessRankTolerance) + ")");
 }
 
@@ -100,7 +100,8 @@ void readThrusterConfig(TomlReader& reader, ThrusterConfig& out) {
       const std::string& name = out.names[static_cast<std::size_t>(i)];
       if (!name.empty() && name == out.names[static_cast<std::size_t>(j)]) {
         entries[static_cast<std::size_t>(i)].error(
-            "name", "duplicate thruster name \"" + name + "\" (also thruster[" + std::to_string(j) + "])");
+            "name", "duplicate thruster name \"" + name + "\" (also thruster[" + std::to_string(j) + "])" +
+                        entries[static_cast<std::size_t>(i)].lineOf("name"));
       }
     }
   }

@@ -53,6 +53,8 @@ class TomlReader {
   [[nodiscard]] bool has(std::string_view key) const;
   /// Record a problem found by the caller (cross-field checks). `key` is relative to this table.
   void error(std::string_view key, std::string reason);
+  /// " (line N)" for a key of this table (to end a reason with), "" when the key is absent.
+  [[nodiscard]] std::string lineOf(std::string_view key) const;
   /// Errors recorded so far in the shared list (all readers of the document).
   [[nodiscard]] std::size_t errorCount() const { return errors_->size(); }
 
@@ -125,8 +127,6 @@ class TomlReader {
   void unknownChoice(std::string_view key, const std::string& text, const std::string_view* names, std::size_t count);
   /// The node, marking the key as known. Missing + required → error and nullptr.
   const toml::node* lookup(std::string_view key, Presence presence);
-  /// " (line N)" for a key of this table, "" when unknown.
-  [[nodiscard]] std::string lineOf(std::string_view key) const;
   static std::string lineOf(const toml::node& node);
   static std::string typeName(const toml::node& node);
 

@@ -28,7 +28,7 @@ Presence requiredIf(bool condition) { return condition ? Presence::kRequired : P
 void checkPitch(TomlReader& t, std::string_view key, double pitch_rad) {
   if (!(std::abs(pitch_rad) < kHalfPi)) {
     t.error(key, "pitch (element 4) must stay inside (-pi/2, pi/2) rad, the ZYX Euler singularity; got " +
-                     formatNumber(pitch_rad) + " rad");
+                     formatNumber(pitch_rad) + " rad" + t.lineOf(key));
   }
 }
 
@@ -41,8 +41,8 @@ void readFilter(TomlReader& root, core::ReferenceParams& p) {
   t->finish();
 }
 
-void readHold(TomlReader& root, core::ReferenceParams& p) {
-  std::optional<TomlReader> t = root.table("hold", requiredIf(p.mode == core::ReferenceMode::kHold));
+void readHold(TomlReader& root, core::ReferenceParams& p, bool mode_ok) {
+  std::optional<TomlReader> t = root.table("hold", requiredIf(mode_ok && p.mode == core::ReferenceMode::kHold));
   if (!t) {
     return;
   }
@@ -52,9 +52,9 @@ void readHold(TomlReader& root, core::ReferenceParams& p) {
   t->finish();
 }
 
-void readSquareWave(TomlReader& root, core::ReferenceParams& p) {
+void readSquareWave(TomlReader& root, core::ReferenceParams& p, bool mode_ok) {
   std::optional<TomlReader> t =
-      root.table("square_wave", requiredIf(p.mode == core::ReferenceMode::kSquareWave));
+      root.table("square_wave", requiredIf(mode_ok && p.mode == core::ReferenceMode::kSquareWave));
   if (!t) {
     return;
   }
@@ -67,14 +67,15 @@ void readSquareWave(TomlReader& root, core::ReferenceParams& p) {
     const double extreme = std::abs(s.offset(core::kPitch)) + s.amplitude(core::kPitch);
     if (!(extreme < kHalfPi)) {
       t->error("amplitude", "pitch |offset| + amplitude must stay below pi/2 rad (ZYX Euler singularity); got " +
-                                formatNumber(extreme) + " rad");
+                                formatNumber(extreme) + " rad" + t->lineOf("amplitude"));
     }
   }
   t->finish();
 }
 
-void readWaypoints(TomlReader& root, core::ReferenceParams& p) {
-  std::optional<TomlReader> t = root.table("waypoints", requiredIf(p.mode == core::ReferenceMode::kWaypoints));
+void readWaypoints(TomlReader& root, core::ReferenceParams& p, bool mode_ok) {
+  std::optional<TomlReader> t =
+      root.table("waypoints", requiredIf(mode_ok && p.mode == core::ReferenceMode::kWaypoints));
   if (!t) {
     return;
   }
@@ -97,12 +98,13 @@ void readWaypoints(TomlReader& root, core::ReferenceParams& p) {
 }  // namespace
 
 void readTrajectoryConfig(TomlReader& reader, core::ReferenceParams& out) {
-  reader.readEnum("mode", out.mode, Presence::kRequired, kModeNames);
+  // When the mode itself is missing or misspelt, no mode section is demanded (one error, not two).
+  const bool mode_ok = reader.readEnum("mode", out.mode, Presence::kRequired, kModeNames) && reader.has("mode");
   reader.readDouble("dt_s", out.dt_s, Presence::kOptional, NumberCheck::leftOpen(0.0, kMaxReferenceStep_s));
   readFilter(reader, out);
-  readHold(reader, out);
-  readSquareWave(reader, out);
-  readWaypoints(reader, out);
+  readHold(reader, out, mode_ok);
+  readSquareWave(reader, out, mode_ok);
+  readWaypoints(reader, out, mode_ok);
   reader.finish();
 }
 

@@ -28,13 +28,24 @@ inline std::string readText(const std::string& path) {
   return s.str();
 }
 
-/// A fresh directory per test binary run (pid in the name), removed by nobody: it is under the temp dir.
+/// A directory per test binary run (pid in the name), removed when the binary's tests end.
 inline std::filesystem::path tempDir() {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("auv_config_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return dir;
 }
+
+/// Removes tempDir() after the last test of the binary.
+class TempDirEnvironment : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ignored;
+    std::filesystem::remove_all(tempDir(), ignored);
+  }
+};
+inline ::testing::Environment* const kTempDirEnvironment =
+    ::testing::AddGlobalTestEnvironment(new TempDirEnvironment);  // gtest owns it
 
 inline std::string writeTemp(const std::string& name, const std::string& text) {
   const std::filesystem::path p = tempDir() / name;
