@@ -1,4 +1,4 @@
-// CodecTest.cpp — behaviour of the CRC, the E2E header and the five codecs that the DBC test cannot see:
+// FrameCodecTest.cpp — behaviour of the CRC, the E2E header and the five codecs that the DBC test cannot see:
 // the published CRC check value, exact byte order, quantisation bounds, saturation and NaN refusal,
 // angle wrapping, determinism, and that the Data ID (CAN ID) enters the CRC.
 #include <gtest/gtest.h>
