@@ -15,7 +15,9 @@ namespace {
 
 namespace np = npsauv;
 
-[[nodiscard]] constexpr Scalar sq(Scalar x) { return x * x; }
+[[nodiscard]] constexpr Scalar sq(Scalar x) {
+  return x * x;
+}
 
 }  // namespace
 

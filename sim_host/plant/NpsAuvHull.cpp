@@ -15,7 +15,9 @@ namespace {
 
 namespace np = npsauv;
 
-[[nodiscard]] constexpr Scalar sq(Scalar x) { return x * x; }
+[[nodiscard]] constexpr Scalar sq(Scalar x) {
+  return x * x;
+}
 
 /// Skew-symmetric S(a) with S(a)·b = a × b (MSS Smtrx.m).
 [[nodiscard]] core::Matrix3 skew(const Vector3& a) {
@@ -42,7 +44,7 @@ NpsAuvHull::NpsAuvHull(const NpsAuvConfig& config) : config_(config) {
   const Scalar mass = scaling_.mass_kg;
   core::Matrix3 inertia;
   inertia << np::kIx_kgm2, -np::kIxy_kgm2, -np::kIxz_kgm2,  //
-      -np::kIxy_kgm2, np::kIy_kgm2, -np::kIyz_kgm2,        //
+      -np::kIxy_kgm2, np::kIy_kgm2, -np::kIyz_kgm2,         //
       -np::kIxz_kgm2, -np::kIyz_kgm2, np::kIz_kgm2;
   const Vector3 r_bg(np::kXg_m, np::kYg_m, np::kZg_m);
   const core::Matrix3 s_bg = skew(r_bg);
@@ -129,18 +131,16 @@ Vector6 NpsAuvHull::hydrodynamic(const Vector6& nu_r) const {
   constexpr Scalar Ixz = np::kIxz_kgm2;
   const bool corrected = config_.variant == NpsVariant::kCorrected;
 
-  const Scalar x_h =
-      r2 * (np::kXvv * sq(v_r) + np::kXww * sq(w_r)) +
-      r3 * ((m + np::kXvr) * v_r * r + (np::kXwq - m) * w_r * q + np::kXvp * v_r * p) +
-      r4 * ((m * xG / L + np::kXqq) * sq(q) + (m * xG / L + np::kXrr) * sq(r) - m * yG / L * p * q +
-            (np::kXpr - m * zG / L) * p * r + np::kXpp * sq(p));
+  const Scalar x_h = r2 * (np::kXvv * sq(v_r) + np::kXww * sq(w_r)) +
+                     r3 * ((m + np::kXvr) * v_r * r + (np::kXwq - m) * w_r * q + np::kXvp * v_r * p) +
+                     r4 * ((m * xG / L + np::kXqq) * sq(q) + (m * xG / L + np::kXrr) * sq(r) -
+                           m * yG / L * p * q + (np::kXpr - m * zG / L) * p * r + np::kXpp * sq(p));
 
-  const Scalar y_h =
-      r2 * (np::kYv * u_r * v_r + np::kYvw * v_r * w_r) +
-      r3 * (np::kYp * u_r * p + np::kYr * u_r * r + np::kYvq * v_r * q + np::kYwp * w_r * p +
-            np::kYwr * w_r * r) +
-      r4 * (np::kYpq * p * q + np::kYqr * q * r) -
-      mass * (u_r * r - w_r * p + xG * p * q - yG * (sq(p) + sq(r)) + zG * q * r);
+  const Scalar y_h = r2 * (np::kYv * u_r * v_r + np::kYvw * v_r * w_r) +
+                     r3 * (np::kYp * u_r * p + np::kYr * u_r * r + np::kYvq * v_r * q + np::kYwp * w_r * p +
+                           np::kYwr * w_r * r) +
+                     r4 * (np::kYpq * p * q + np::kYqr * q * r) -
+                     mass * (u_r * r - w_r * p + xG * p * q - yG * (sq(p) + sq(r)) + zG * q * r);
 
   // Heave rigid-body term. MSS-now (2024 rewrite, 84819e0a) adds it with '+'; Fossen's heave equation
   // m[ẇ − uq + vp − zG(p²+q²) + xG(pr − q̇) + yG(qr + ṗ)] = Z puts it on the RHS with '−' (GNC-1994 and
@@ -151,29 +151,27 @@ Vector6 NpsAuvHull::hydrodynamic(const Vector6& nu_r) const {
   const Scalar z_rigid = mass * (v_r * p - u_r * q + xG * p * r + yG * q * r - zG * (sq(p) + sq(q)));
   const Scalar z_h = corrected ? z_hydro - z_rigid : z_hydro + z_rigid;
 
-  const Scalar k_h =
-      r3 * (np::kKv * u_r * v_r + np::kKvw * v_r * w_r) +
-      r4 * (np::kKp * u_r * p + np::kKr * u_r * r + np::kKvq * v_r * q + np::kKwp * w_r * p +
-            np::kKwr * w_r * r) +
-      r5 * (np::kKpq * p * q + np::kKqr * q * r) + (Iy - Iz) * q * r - Ixy * p * r -
-      (sq(r) - sq(q)) * Iyz + Ixz * p * q - mass * (yG * (v_r * p - u_r * q) - zG * (u_r * r - w_r * p));
+  const Scalar k_h = r3 * (np::kKv * u_r * v_r + np::kKvw * v_r * w_r) +
+                     r4 * (np::kKp * u_r * p + np::kKr * u_r * r + np::kKvq * v_r * q + np::kKwp * w_r * p +
+                           np::kKwr * w_r * r) +
+                     r5 * (np::kKpq * p * q + np::kKqr * q * r) + (Iy - Iz) * q * r - Ixy * p * r -
+                     (sq(r) - sq(q)) * Iyz + Ixz * p * q -
+                     mass * (yG * (v_r * p - u_r * q) - zG * (u_r * r - w_r * p));
 
   // Pitch gyroscopic term. −(ω × I_g ω)_y = +(Iz − Ix)·p·r on the RHS; MSS-now codes '−(Iz−Ix) p r'
   // (same 2024 transcription slip; GNC-1994/legacy have '+'). Reference §6 item 2.
   const Scalar gyro_sign = corrected ? 1.0 : -1.0;
-  const Scalar m_h =
-      r3 * (np::kMuw * u_r * w_r + np::kMvv * sq(v_r)) +
-      r4 * (np::kMuq * u_r * q + np::kMvp * v_r * p + np::kMvr * v_r * r) +
-      r5 * (np::kMpp * sq(p) + np::kMpr * p * r + np::kMrr * sq(r)) + gyro_sign * (Iz - Ix) * p * r +
-      Ixy * q * r - Iyz * p * q - (sq(p) - sq(r)) * Ixz +
-      mass * (xG * (v_r * p - u_r * q) - zG * (w_r * q - v_r * r));
+  const Scalar m_h = r3 * (np::kMuw * u_r * w_r + np::kMvv * sq(v_r)) +
+                     r4 * (np::kMuq * u_r * q + np::kMvp * v_r * p + np::kMvr * v_r * r) +
+                     r5 * (np::kMpp * sq(p) + np::kMpr * p * r + np::kMrr * sq(r)) +
+                     gyro_sign * (Iz - Ix) * p * r + Ixy * q * r - Iyz * p * q - (sq(p) - sq(r)) * Ixz +
+                     mass * (xG * (v_r * p - u_r * q) - zG * (w_r * q - v_r * r));
 
-  const Scalar n_h =
-      r3 * (np::kNv * u_r * v_r + np::kNvw * v_r * w_r) +
-      r4 * (np::kNp * u_r * p + np::kNr * u_r * r + np::kNvq * v_r * q + np::kNwp * w_r * p +
-            np::kNwr * w_r * r) +
-      r5 * (np::kNpq * p * q + np::kNqr * q * r) + (Ix - Iy) * p * q + (sq(p) - sq(q)) * Ixy +
-      Iyz * p * r - Ixz * q * r - mass * (xG * (u_r * r - w_r * p) - yG * (w_r * q - v_r * r));
+  const Scalar n_h = r3 * (np::kNv * u_r * v_r + np::kNvw * v_r * w_r) +
+                     r4 * (np::kNp * u_r * p + np::kNr * u_r * r + np::kNvq * v_r * q + np::kNwp * w_r * p +
+                           np::kNwr * w_r * r) +
+                     r5 * (np::kNpq * p * q + np::kNqr * q * r) + (Ix - Iy) * p * q + (sq(p) - sq(q)) * Ixy +
+                     Iyz * p * r - Ixz * q * r - mass * (xG * (u_r * r - w_r * p) - yG * (w_r * q - v_r * r));
 
   Vector6 out;
   out << x_h, y_h, z_h, k_h, m_h, n_h;
@@ -189,8 +187,7 @@ Vector6 NpsAuvHull::crossflow(const Vector6& nu_r) const {
   const Scalar dxL = L / static_cast<Scalar>(np::kCrossflowStrips);  // [m] strip length
   const Scalar x_first = -L / 2.0;                                   // [m]
   const Scalar x_last = L / 2.0;                                     // [m]
-  const bool consistent_pitch =
-      config_.variant == NpsVariant::kCorrected && config_.fix_crossflow_pitch;
+  const bool consistent_pitch = config_.variant == NpsVariant::kCorrected && config_.fix_crossflow_pitch;
 
   Scalar cy = 0.0;
   Scalar cz = 0.0;
@@ -235,11 +232,11 @@ Vector6 NpsAuvHull::hydrostatic(Scalar roll_rad, Scalar pitch_rad) {
   const Scalar wy = np::kYg_m * W - np::kYb_m * B;  // [N m]
   const Scalar wz = np::kZg_m * W - np::kZb_m * B;  // [N m] zG·W = 3257.4
   Vector6 g;
-  g << (W - B) * sth,                        //
-      -(W - B) * cth * sphi,                 //
-      -(W - B) * cth * cphi,                 //
-      -wy * cth * cphi + wz * cth * sphi,    //
-      wz * sth + wx * cth * cphi,            //
+  g << (W - B) * sth,                      //
+      -(W - B) * cth * sphi,               //
+      -(W - B) * cth * cphi,               //
+      -wy * cth * cphi + wz * cth * sphi,  //
+      wz * sth + wx * cth * cphi,          //
       -wx * cth * sphi - wy * sth;
   return -g;
 }

@@ -17,12 +17,12 @@ class NpsAuvHull {
  public:
   /// Prime-system scale factors (Fossen 2021 App. D.2) and the masses, computed once as MSS does.
   struct Scaling {
-    Scalar mass_kg{};   //!< [kg] W/g = 5443.425…
-    Scalar m_prime{};   //!< [-] mass/r3
-    Scalar r2{};        //!< [kg/m] ρ/2·L²
-    Scalar r3{};        //!< [kg] ρ/2·L³
-    Scalar r4{};        //!< [kg m] ρ/2·L⁴
-    Scalar r5{};        //!< [kg m²] ρ/2·L⁵
+    Scalar mass_kg{};  //!< [kg] W/g = 5443.425…
+    Scalar m_prime{};  //!< [-] mass/r3
+    Scalar r2{};       //!< [kg/m] ρ/2·L²
+    Scalar r3{};       //!< [kg] ρ/2·L³
+    Scalar r4{};       //!< [kg m] ρ/2·L⁴
+    Scalar r5{};       //!< [kg m²] ρ/2·L⁵
   };
 
   /// The three hull contributions to the generalized force at CO, kept apart so callers can add them in

@@ -19,36 +19,36 @@ namespace auv::sim::npsauv {
 using core::Scalar;
 
 // ---- Physical parameters (MSS-now npsauv.m; reference §2) -------------------------------------------
-inline constexpr Scalar kLength_m = 5.3;            //!< [m] hull length L
-inline constexpr Scalar kGravity_mps2 = 9.81;       //!< [m/s²] g (legacy 9.8)
-inline constexpr Scalar kRho_kgpm3 = 1025.0;        //!< [kg/m³] sea water (legacy 1000)
-inline constexpr Scalar kWeight_N = 53400.0;        //!< [N] W
-inline constexpr Scalar kBuoyancy_N = 53400.0;      //!< [N] B (neutrally buoyant)
-inline constexpr Scalar kXg_m = 0.0;                //!< [m] CG w.r.t. CO
-inline constexpr Scalar kYg_m = 0.0;                //!< [m]
-inline constexpr Scalar kZg_m = 0.061;              //!< [m] CG below CO: roll/pitch restoring
-inline constexpr Scalar kXb_m = 0.0;                //!< [m] CB w.r.t. CO (CB at CO)
-inline constexpr Scalar kYb_m = 0.0;                //!< [m]
-inline constexpr Scalar kZb_m = 0.0;                //!< [m]
-inline constexpr Scalar kIx_kgm2 = 2038.0;          //!< [kg m²]
-inline constexpr Scalar kIy_kgm2 = 13587.0;         //!< [kg m²]
-inline constexpr Scalar kIz_kgm2 = 13587.0;         //!< [kg m²]
-inline constexpr Scalar kIxy_kgm2 = -13.58;         //!< [kg m²] (enters I_g as −Ixy = +13.58)
-inline constexpr Scalar kIyz_kgm2 = -13.58;         //!< [kg m²]
-inline constexpr Scalar kIxz_kgm2 = -13.58;         //!< [kg m²]
-inline constexpr Scalar kCdy = 0.5;                 //!< [-] cross-flow drag coefficient, sway
-inline constexpr Scalar kCdz = 0.6;                 //!< [-] cross-flow drag coefficient, heave
-inline constexpr Scalar kHx_m = 0.53;               //!< [m] average strip height (sway drag area/length)
-inline constexpr Scalar kBx_m = 0.53;               //!< [m] average strip width (heave drag area/length)
-inline constexpr Scalar kCd0 = 0.00385;             //!< [-] propulsion/resistance coefficient (§5.2)
-inline constexpr Scalar kFinLimit_deg = 20.0;       //!< [deg] |δr|,|δs|,|δbp|,|δbs| ≤ 20° (deg2rad(20))
-inline constexpr Scalar kShaftLimit_rpm = 1500.0;   //!< [rpm] |n| ≤ 1500
-inline constexpr Scalar kActuatorTau_s = 0.1;       //!< [s] T_actuator, all five channels
-inline constexpr Scalar kEpsProp = 1e-10;           //!< [m/s] eps_prop: avoids u = 0 in prop (as coded)
-inline constexpr Scalar kEpsDrag = 1e-6;            //!< [m/s] epsilon_drag: avoids Ucf = 0 (as coded)
-inline constexpr int kCrossflowStrips = 10;         //!< dxL = L/10; −L/2:dxL:L/2 gives 11 stations
-inline constexpr Scalar kPropRatio = 0.012;         //!< [m/rad] prop = 0.012·n_p/u (self-propulsion u/n)
-inline constexpr Scalar kThrustCoef = 0.008;        //!< [-] Ct = 0.008·L²·|prop|·prop/2
+inline constexpr Scalar kLength_m = 5.3;           //!< [m] hull length L
+inline constexpr Scalar kGravity_mps2 = 9.81;      //!< [m/s²] g (legacy 9.8)
+inline constexpr Scalar kRho_kgpm3 = 1025.0;       //!< [kg/m³] sea water (legacy 1000)
+inline constexpr Scalar kWeight_N = 53400.0;       //!< [N] W
+inline constexpr Scalar kBuoyancy_N = 53400.0;     //!< [N] B (neutrally buoyant)
+inline constexpr Scalar kXg_m = 0.0;               //!< [m] CG w.r.t. CO
+inline constexpr Scalar kYg_m = 0.0;               //!< [m]
+inline constexpr Scalar kZg_m = 0.061;             //!< [m] CG below CO: roll/pitch restoring
+inline constexpr Scalar kXb_m = 0.0;               //!< [m] CB w.r.t. CO (CB at CO)
+inline constexpr Scalar kYb_m = 0.0;               //!< [m]
+inline constexpr Scalar kZb_m = 0.0;               //!< [m]
+inline constexpr Scalar kIx_kgm2 = 2038.0;         //!< [kg m²]
+inline constexpr Scalar kIy_kgm2 = 13587.0;        //!< [kg m²]
+inline constexpr Scalar kIz_kgm2 = 13587.0;        //!< [kg m²]
+inline constexpr Scalar kIxy_kgm2 = -13.58;        //!< [kg m²] (enters I_g as −Ixy = +13.58)
+inline constexpr Scalar kIyz_kgm2 = -13.58;        //!< [kg m²]
+inline constexpr Scalar kIxz_kgm2 = -13.58;        //!< [kg m²]
+inline constexpr Scalar kCdy = 0.5;                //!< [-] cross-flow drag coefficient, sway
+inline constexpr Scalar kCdz = 0.6;                //!< [-] cross-flow drag coefficient, heave
+inline constexpr Scalar kHx_m = 0.53;              //!< [m] average strip height (sway drag area/length)
+inline constexpr Scalar kBx_m = 0.53;              //!< [m] average strip width (heave drag area/length)
+inline constexpr Scalar kCd0 = 0.00385;            //!< [-] propulsion/resistance coefficient (§5.2)
+inline constexpr Scalar kFinLimit_deg = 20.0;      //!< [deg] |δr|,|δs|,|δbp|,|δbs| ≤ 20° (deg2rad(20))
+inline constexpr Scalar kShaftLimit_rpm = 1500.0;  //!< [rpm] |n| ≤ 1500
+inline constexpr Scalar kActuatorTau_s = 0.1;      //!< [s] T_actuator, all five channels
+inline constexpr Scalar kEpsProp = 1e-10;          //!< [m/s] eps_prop: avoids u = 0 in prop (as coded)
+inline constexpr Scalar kEpsDrag = 1e-6;           //!< [m/s] epsilon_drag: avoids Ucf = 0 (as coded)
+inline constexpr int kCrossflowStrips = 10;        //!< dxL = L/10; −L/2:dxL:L/2 gives 11 stations
+inline constexpr Scalar kPropRatio = 0.012;        //!< [m/rad] prop = 0.012·n_p/u (self-propulsion u/n)
+inline constexpr Scalar kThrustCoef = 0.008;       //!< [-] Ct = 0.008·L²·|prop|·prop/2
 
 // ---- Surge (X) derivatives (Healey & Lienard 1993; npsauv.m) ---------------------------------------
 inline constexpr Scalar kXpp = 7.0e-3;

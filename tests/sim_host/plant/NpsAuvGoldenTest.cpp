@@ -67,7 +67,7 @@ TEST(NpsAuvGoldenTest, EveryRowMatchesOctaveToRoundOff) {
   const std::vector<GoldenRow> rows = readGolden();
   ASSERT_GE(rows.size(), 9U);  // cases A B C D E G K L N
   const NpsAuv model(NpsAuvConfig{NpsVariant::kMss, true});
-  double worst_rel = 0.0;       // over entries with |ref| above the absolute floor
+  double worst_rel = 0.0;  // over entries with |ref| above the absolute floor
   double worst_abs = 0.0;
   std::string worst_where;
   for (const GoldenRow& row : rows) {
