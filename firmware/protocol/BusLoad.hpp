@@ -27,7 +27,9 @@ struct FdFrameBits {
 }
 
 /// Classic frame length without stuff bits (best case) [bit].
-[[nodiscard]] constexpr std::uint32_t classicFrameBitsNoStuffing(std::uint32_t len) { return 47U + 8U * len; }
+[[nodiscard]] constexpr std::uint32_t classicFrameBitsNoStuffing(std::uint32_t len) {
+  return 47U + 8U * len;
+}
 
 /// Worst-case bit counts of an 11-bit CAN FD frame with bit-rate switch and `len` bytes (valid FD length).
 [[nodiscard]] constexpr FdFrameBits fdFrameBitsWorstCase(std::uint32_t len) {
@@ -37,7 +39,7 @@ struct FdFrameBits {
   const std::uint32_t dynamic = 5U + 8U * len;  // ESI, DLC, data
   const std::uint32_t dynamic_stuff = (dynamic + 3U) / 4U;
   const std::uint32_t crc_bits = (len > 16U) ? 21U : 17U;
-  const std::uint32_t fixed_stuff = (4U + crc_bits + 3U) / 4U;  // 6 for CRC17, 7 for CRC21
+  const std::uint32_t fixed_stuff = (4U + crc_bits + 3U) / 4U;       // 6 for CRC17, 7 for CRC21
   const std::uint32_t crc_field = 4U + crc_bits + fixed_stuff + 1U;  // + CRC delimiter
   return FdFrameBits{kArbitration + kArbitrationStuff + kTail, dynamic + dynamic_stuff + crc_field};
 }
@@ -57,7 +59,7 @@ struct FdFrameBits {
 /// One periodic frame of a schedule.
 struct ScheduledFrame {
   std::uint32_t id;
-  std::uint8_t len;         //!< [bytes]
+  std::uint8_t len;  //!< [bytes]
   bool fd;
   std::uint32_t period_us;  //!< [µs]
 };

@@ -20,11 +20,11 @@ inline constexpr std::uint8_t kControllerStateMax = 3U;
 
 struct ControllerStatusMsg {
   ControllerState state = ControllerState::kBoot;
-  std::uint32_t fault_flags = 0U;     //!< core::FaultFlags bit set
-  std::uint32_t overrun_count = 0U;   //!< loop periods missed since start
-  std::uint32_t worst_step_us = 0U;   //!< longest read→step→write so far [µs]
-  std::uint32_t tick = 0U;            //!< controller tick counter
-  RxRejectSummary rx{};               //!< receive rejects, summed over all channels, saturated at 65535
+  std::uint32_t fault_flags = 0U;    //!< core::FaultFlags bit set
+  std::uint32_t overrun_count = 0U;  //!< loop periods missed since start
+  std::uint32_t worst_step_us = 0U;  //!< longest read→step→write so far [µs]
+  std::uint32_t tick = 0U;           //!< controller tick counter
+  RxRejectSummary rx{};              //!< receive rejects, summed over all channels, saturated at 65535
 };
 
 }  // namespace auv::protocol

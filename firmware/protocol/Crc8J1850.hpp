@@ -12,12 +12,14 @@
 
 namespace auv::protocol {
 
-inline constexpr std::uint8_t kCrc8J1850Poly = 0x1DU;    //!< x^8 + x^4 + x^3 + x^2 + 1
+inline constexpr std::uint8_t kCrc8J1850Poly = 0x1DU;  //!< x^8 + x^4 + x^3 + x^2 + 1
 inline constexpr std::uint8_t kCrc8J1850Init = 0xFFU;
 inline constexpr std::uint8_t kCrc8J1850XorOut = 0xFFU;
 
 /// Register value before the first byte. O(1).
-[[nodiscard]] constexpr std::uint8_t crc8J1850Init() { return kCrc8J1850Init; }
+[[nodiscard]] constexpr std::uint8_t crc8J1850Init() {
+  return kCrc8J1850Init;
+}
 
 /// Feed one byte into the register (MSB first, no reflection). O(1): 8 iterations.
 [[nodiscard]] constexpr std::uint8_t crc8J1850Update(std::uint8_t reg, std::uint8_t byte) {

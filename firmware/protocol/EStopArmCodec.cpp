@@ -1,4 +1,5 @@
-// EStopArmCodec.cpp — EStopArm layout: byte 0 CRC, byte 1 counter, byte 2 command (0 disarm, 1 arm, 2 e-stop).
+// EStopArmCodec.cpp — EStopArm layout: byte 0 CRC, byte 1 counter, byte 2 command (0 disarm, 1 arm, 2
+// e-stop).
 #include "protocol/EStopArmCodec.hpp"
 
 #include "protocol/FrameEnvelope.hpp"

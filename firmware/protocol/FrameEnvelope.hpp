@@ -20,7 +20,8 @@ constexpr void startFrame(hal::CanFrame& f, std::uint32_t id, std::uint8_t len, 
 
 /// Identifier, length and CRC checks in that order. The FD flag is not checked: a classic-length
 /// frame is valid in either format, and a length above 8 cannot be classic. O(len).
-[[nodiscard]] constexpr DecodeStatus checkEnvelope(const hal::CanFrame& f, std::uint32_t id, std::uint8_t len) {
+[[nodiscard]] constexpr DecodeStatus checkEnvelope(const hal::CanFrame& f, std::uint32_t id,
+                                                   std::uint8_t len) {
   if (f.extended || f.id != id) {
     return DecodeStatus::kWrongId;
   }

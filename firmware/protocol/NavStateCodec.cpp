@@ -12,9 +12,13 @@ namespace {
 
 constexpr int kValues = 2 * core::kDof;
 
-double valueAt(const NavStateMsg& m, int i) { return (i < core::kDof) ? m.eta(i) : m.nu(i - core::kDof); }
+double valueAt(const NavStateMsg& m, int i) {
+  return (i < core::kDof) ? m.eta(i) : m.nu(i - core::kDof);
+}
 
-std::size_t byteOf(int i) { return NavStateCodec::kFirstValueByte + 4U * static_cast<std::size_t>(i); }
+std::size_t byteOf(int i) {
+  return NavStateCodec::kFirstValueByte + 4U * static_cast<std::size_t>(i);
+}
 
 }  // namespace
 

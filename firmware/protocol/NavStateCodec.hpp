@@ -20,7 +20,7 @@ struct NavStateCodec {
   static constexpr bool kFd = true;
   static constexpr std::uint32_t kPeriodUs = 1'000U;  //!< 1 kHz, the base tick
   static constexpr std::size_t kTickByte = 4U;
-  static constexpr std::size_t kFirstValueByte = 8U;   //!< η then ν, 4 bytes each
+  static constexpr std::size_t kFirstValueByte = 8U;  //!< η then ν, 4 bytes each
 
   /// Position x, y, z: 0.1 mm, ±100 km (raw ±1e9 of int32's ±2.147e9).
   static constexpr FixedPoint kPosition{1e-4, 1e4, -1'000'000'000, 1'000'000'000};

@@ -11,8 +11,8 @@ namespace auv::protocol {
 
 /// Fixed-point description of one signal: physical = raw · factor; raw ∈ [raw_min, raw_max].
 struct FixedPoint {
-  double factor;        //!< physical units per LSB, as written in the DBC
-  double scale;         //!< 1 / factor (exact where the DBC factor is a power of ten's inverse)
+  double factor;  //!< physical units per LSB, as written in the DBC
+  double scale;   //!< 1 / factor (exact where the DBC factor is a power of ten's inverse)
   std::int64_t raw_min;
   std::int64_t raw_max;
 };

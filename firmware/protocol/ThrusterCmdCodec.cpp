@@ -9,7 +9,9 @@
 namespace auv::protocol {
 namespace {
 
-std::size_t byteOf(int i) { return ThrusterCmdCodec::kFirstCommandByte + 2U * static_cast<std::size_t>(i); }
+std::size_t byteOf(int i) {
+  return ThrusterCmdCodec::kFirstCommandByte + 2U * static_cast<std::size_t>(i);
+}
 
 }  // namespace
 

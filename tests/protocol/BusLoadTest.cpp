@@ -51,7 +51,8 @@ TEST(BusLoad, ScheduleFromTheDbcStaysUnderHalfTheBus) {
   const auto dbc = test::Dbc::load(std::string(AUV_CONFIG_DIR) + "/can/auv.dbc", err);
   ASSERT_TRUE(dbc.has_value()) << err;
   double load = 0.0;
-  std::printf("%-18s %6s %4s %3s %9s %10s %8s\n", "frame", "id", "len", "fd", "period_ms", "worst_us", "load_%");
+  std::printf("%-18s %6s %4s %3s %9s %10s %8s\n", "frame", "id", "len", "fd", "period_ms", "worst_us",
+              "load_%");
   for (const test::DbcMessage& m : dbc->messages) {
     ASSERT_GT(m.cycle_time_ms, 0) << m.name;
     const double t_us = dbcFrameTimeUs(m, dbc->baudrate, dbc->baudrate_fd);
@@ -60,7 +61,8 @@ TEST(BusLoad, ScheduleFromTheDbcStaysUnderHalfTheBus) {
                 m.frame_format == 14 ? "yes" : "no", m.cycle_time_ms, t_us, 100.0 * share);
     load += share;
   }
-  std::printf("total worst-case load at %d/%d bit/s: %.2f %%\n", dbc->baudrate, dbc->baudrate_fd, 100.0 * load);
+  std::printf("total worst-case load at %d/%d bit/s: %.2f %%\n", dbc->baudrate, dbc->baudrate_fd,
+              100.0 * load);
   const double production = busLoad(kBusSchedule, kNominalBitrate_bps, kDataBitrate_bps);
   EXPECT_NEAR(production, load, 1e-12);
   EXPECT_LE(production, kMaxBusLoad);
@@ -73,7 +75,8 @@ TEST(BusLoad, ClassicCanCannotCarryTheSchedule) {
   constexpr double kFramesPerMs = 6.0 + 2.0;
   const double worst = kFramesPerMs * classicFrameBitsWorstCase(8U) / 1000.0;  // 1 bit = 1 µs
   const double best = kFramesPerMs * classicFrameBitsNoStuffing(8U) / 1000.0;
-  std::printf("classic CAN lower bound: %.1f %% worst case, %.1f %% without stuffing\n", 100 * worst, 100 * best);
+  std::printf("classic CAN lower bound: %.1f %% worst case, %.1f %% without stuffing\n", 100 * worst,
+              100 * best);
   EXPECT_GT(best, kMaxBusLoad);
   EXPECT_GT(worst, 1.0);
 }

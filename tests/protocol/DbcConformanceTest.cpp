@@ -51,8 +51,12 @@ struct Binding {
   std::function<typename Codec::Message(std::mt19937&)> random;
 };
 
-double uniform(std::mt19937& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
-std::uint32_t anyU32(std::mt19937& rng) { return static_cast<std::uint32_t>(rng()); }
+double uniform(std::mt19937& rng, double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
+std::uint32_t anyU32(std::mt19937& rng) {
+  return static_cast<std::uint32_t>(rng());
+}
 
 Binding<EStopArmCodec> eStopBinding() {
   Binding<EStopArmCodec> b;
@@ -112,9 +116,11 @@ Binding<ThrusterCmdCodec> thrusterBinding() {
 Binding<EscFeedbackCodec> escBinding() {
   Binding<EscFeedbackCodec> b;
   for (int i = 0; i < 8; ++i) {
-    b.fields.push_back({"Thrust" + std::to_string(i), [i](const EscFeedbackMsg& m) { return m.thrust_N(i); }});
+    b.fields.push_back(
+        {"Thrust" + std::to_string(i), [i](const EscFeedbackMsg& m) { return m.thrust_N(i); }});
   }
-  b.fields.push_back({"FaultMask", [](const EscFeedbackMsg& m) { return static_cast<double>(m.fault_mask); }});
+  b.fields.push_back(
+      {"FaultMask", [](const EscFeedbackMsg& m) { return static_cast<double>(m.fault_mask); }});
   b.random = [](std::mt19937& rng) {
     EscFeedbackMsg m;
     for (int i = 0; i < 8; ++i) {
@@ -210,7 +216,8 @@ void expectForward(const DbcMessage& m, const Binding<Codec>& b, int cases) {
     EXPECT_EQ(f.fd, m.frame_format == 14);
     EXPECT_FALSE(f.extended);
     EXPECT_EQ(test::dbcRawGet(f.data.data(), sig(m, "AliveCounter")), counter);
-    EXPECT_EQ(test::dbcRawGet(f.data.data(), sig(m, "Crc")), test::referenceE2eCrc(f.id, f.data.data(), f.len));
+    EXPECT_EQ(test::dbcRawGet(f.data.data(), sig(m, "Crc")),
+              test::referenceE2eCrc(f.id, f.data.data(), f.len));
     for (std::size_t bit = 0; bit < used.size(); ++bit) {
       if (!used[bit]) {
         ASSERT_EQ((f.data[bit / 8U] >> (bit % 8U)) & 1U, 0U) << m.name << " reserved bit " << bit;
@@ -268,7 +275,8 @@ void expectReverse(const DbcMessage& m, const Binding<Codec>& b, int cases) {
         test::dbcRawSet(g.data.data(), s, bad);
         test::dbcRawSet(g.data.data(), sig(m, "Crc"), test::referenceE2eCrc(g.id, g.data.data(), g.len));
         typename Codec::Message ignored{};
-        EXPECT_EQ(Codec::decode(g, ignored), DecodeStatus::kOutOfRange) << m.name << "." << s.name << " raw " << bad;
+        EXPECT_EQ(Codec::decode(g, ignored), DecodeStatus::kOutOfRange)
+            << m.name << "." << s.name << " raw " << bad;
       }
     }
   }
@@ -296,7 +304,8 @@ TEST(DbcConformance, ParsesAndIsByteAlignedLittleEndian) {
       EXPECT_TRUE(s.length % 8 == 0 || s.name == "AliveCounter") << m.name << "." << s.name;
       ASSERT_LE(s.start + s.length, m.length * 8) << m.name << "." << s.name << " beyond the frame";
       for (int k = 0; k < s.length; ++k) {
-        EXPECT_EQ(owner[static_cast<std::size_t>(s.start + k)]++, 0) << m.name << "." << s.name << " overlaps";
+        EXPECT_EQ(owner[static_cast<std::size_t>(s.start + k)]++, 0)
+            << m.name << "." << s.name << " overlaps";
       }
       EXPECT_LE(s.rawMax(), s.fieldMax()) << m.name << "." << s.name;
       EXPECT_GE(s.rawMin(), s.fieldMin()) << m.name << "." << s.name;
@@ -337,25 +346,33 @@ TEST(DbcConformance, EnumTablesMatchProduction) {
   const DbcMessage* t = dbc().message(ThrusterCmdCodec::kId);
   const DbcMessage* s = dbc().message(ControllerStatusCodec::kId);
   ASSERT_TRUE(e != nullptr && t != nullptr && s != nullptr);
-  EXPECT_EQ(e->value_tables.at("Command"),
-            (Table{{static_cast<int>(OperatorCommand::kDisarm), "Disarm"},
-                   {static_cast<int>(OperatorCommand::kArm), "Arm"},
-                   {static_cast<int>(OperatorCommand::kEStop), "EStop"}}));
+  EXPECT_EQ(e->value_tables.at("Command"), (Table{{static_cast<int>(OperatorCommand::kDisarm), "Disarm"},
+                                                  {static_cast<int>(OperatorCommand::kArm), "Arm"},
+                                                  {static_cast<int>(OperatorCommand::kEStop), "EStop"}}));
   EXPECT_EQ(t->value_tables.at("Readiness"),
             (Table{{static_cast<int>(ThrusterReadiness::kStandby), "Standby"},
                    {static_cast<int>(ThrusterReadiness::kEngaged), "Engaged"}}));
-  EXPECT_EQ(s->value_tables.at("State"),
-            (Table{{static_cast<int>(ControllerState::kBoot), "Boot"},
-                   {static_cast<int>(ControllerState::kDisarmed), "Disarmed"},
-                   {static_cast<int>(ControllerState::kArmed), "Armed"},
-                   {static_cast<int>(ControllerState::kFault), "Fault"}}));
+  EXPECT_EQ(s->value_tables.at("State"), (Table{{static_cast<int>(ControllerState::kBoot), "Boot"},
+                                                {static_cast<int>(ControllerState::kDisarmed), "Disarmed"},
+                                                {static_cast<int>(ControllerState::kArmed), "Armed"},
+                                                {static_cast<int>(ControllerState::kFault), "Fault"}}));
 }
 
-TEST(DbcConformance, EStopArm) { expectConforms(eStopBinding()); }
-TEST(DbcConformance, ThrusterCmd) { expectConforms(thrusterBinding()); }
-TEST(DbcConformance, NavState) { expectConforms(navBinding()); }
-TEST(DbcConformance, EscFeedback) { expectConforms(escBinding()); }
-TEST(DbcConformance, ControllerStatus) { expectConforms(statusBinding()); }
+TEST(DbcConformance, EStopArm) {
+  expectConforms(eStopBinding());
+}
+TEST(DbcConformance, ThrusterCmd) {
+  expectConforms(thrusterBinding());
+}
+TEST(DbcConformance, NavState) {
+  expectConforms(navBinding());
+}
+TEST(DbcConformance, EscFeedback) {
+  expectConforms(escBinding());
+}
+TEST(DbcConformance, ControllerStatus) {
+  expectConforms(statusBinding());
+}
 
 }  // namespace
 }  // namespace auv::protocol

@@ -18,8 +18,8 @@ namespace auv::test {
 
 struct DbcSignal {
   std::string name;
-  int start = 0;          //!< Intel: bit number of the LSB (byte·8 + bit)
-  int length = 0;         //!< [bit]
+  int start = 0;   //!< Intel: bit number of the LSB (byte·8 + bit)
+  int length = 0;  //!< [bit]
   bool little_endian = true;
   bool is_signed = false;
   double factor = 1.0;

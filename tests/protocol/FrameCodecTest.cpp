@@ -9,8 +9,8 @@
 #include <numbers>
 #include <random>
 
-#include "protocol/BusSchedule.hpp"
 #include "protocol/AliveCounter.hpp"
+#include "protocol/BusSchedule.hpp"
 #include "protocol/Crc8J1850.hpp"
 #include "protocol/E2eProtection.hpp"
 #include "protocol/RxRejectSummary.hpp"
@@ -55,9 +55,9 @@ TEST(E2e, CrcCoversDataIdAndEveryByteButTheCrc) {
 TEST(NavStateCodec, LittleEndianByteLayout) {
   NavStateMsg m;
   m.tick = 0x12345678U;
-  m.eta(core::kX) = 1.0;      // 10000 raw = 0x00002710
-  m.eta(core::kY) = -1e-4;    // −1 raw
-  m.nu(5) = 0.5;              // r: 500000 raw = 0x0007A120, last value, bytes 52..55
+  m.eta(core::kX) = 1.0;    // 10000 raw = 0x00002710
+  m.eta(core::kY) = -1e-4;  // −1 raw
+  m.nu(5) = 0.5;            // r: 500000 raw = 0x0007A120, last value, bytes 52..55
   hal::CanFrame f;
   ASSERT_EQ(NavStateCodec::encode(m, 0U, f), EncodeStatus::kOk);
   EXPECT_EQ(f.id, 0x110U);
@@ -159,7 +159,8 @@ TEST(NavStateCodec, QuantisationBoundsWrapAndDeterminism) {
         EXPECT_LE(d.eta(i), std::numbers::pi + 1e-7);
         err_eta = std::remainder(err_eta, 2.0 * std::numbers::pi);
       }
-      EXPECT_LE(std::abs(err_eta), 0.5 * NavStateCodec::format(i).factor * (1 + 1e-9) + 1e-9 * std::abs(m.eta(i)));
+      EXPECT_LE(std::abs(err_eta),
+                0.5 * NavStateCodec::format(i).factor * (1 + 1e-9) + 1e-9 * std::abs(m.eta(i)));
       EXPECT_LE(std::abs(d.nu(i) - m.nu(i)), 0.5 * NavStateCodec::format(6 + i).factor * (1 + 1e-9));
     }
     // Decoding twice and re-encoding the decoded value is a fixed point (bit-identical HIL replays).

@@ -1,5 +1,5 @@
-// ProtocolNoHeapTest.cpp — "no heap after init" for the codec and the receive path (STYLE lesson 9): a counting
-// global operator new proves encode, decode, dispatch and latest() never allocate.
+// ProtocolNoHeapTest.cpp — "no heap after init" for the codec and the receive path (STYLE lesson 9): a
+// counting global operator new proves encode, decode, dispatch and latest() never allocate.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -22,8 +22,12 @@ void* operator new(std::size_t size) {
   }
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
 
 namespace auv::protocol {
 namespace {

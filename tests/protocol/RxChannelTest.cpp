@@ -28,7 +28,9 @@ hal::CanFrame cmdFrame(std::uint8_t counter, double u0 = 0.25) {
 }
 
 /// Rewrite the CRC after a deliberate change, so only the intended check fails.
-void reseal(hal::CanFrame& f) { f.data[kCrcByte] = e2eCrc(f); }
+void reseal(hal::CanFrame& f) {
+  f.data[kCrcByte] = e2eCrc(f);
+}
 
 TEST(RxChannel, CounterWrapIsAcceptedForManyCycles) {
   RxChannel<ThrusterCmdCodec> ch(5 * kMs);
@@ -226,7 +228,8 @@ TEST(RxFuzz, HundredThousandRandomFramesAcceptedExactlyWhenValid) {
       // Make most frames deeper-valid: small values in every signal, sometimes a wild one.
       for (const test::DbcSignal& s : m->signals) {
         if (rng() % 8U != 0U) {
-          test::dbcRawSet(f.data.data(), s, std::uniform_int_distribution<std::int64_t>(s.rawMin(), s.rawMax())(engine));
+          test::dbcRawSet(f.data.data(), s,
+                          std::uniform_int_distribution<std::int64_t>(s.rawMin(), s.rawMax())(engine));
         }
       }
       if (rng() % 4U != 0U) {
@@ -241,7 +244,8 @@ TEST(RxFuzz, HundredThousandRandomFramesAcceptedExactlyWhenValid) {
     }
     const RxResult want = oracle.expect(f);
     const RxResult got = rx.dispatch(f, static_cast<std::uint64_t>(n) * 1000U);
-    ASSERT_EQ(got, want) << "frame " << n << " id 0x" << std::hex << f.id << " len " << std::dec << int{f.len};
+    ASSERT_EQ(got, want) << "frame " << n << " id 0x" << std::hex << f.id << " len " << std::dec
+                         << int{f.len};
     ++seen[got];
   }
   // Every path was exercised, and the counters add up to the number of frames.

@@ -153,7 +153,8 @@ TEST(InProcessBus, ProtocolFramesArriveBitIdentical) {
     m.eta(core::kZ) = 0.01 * k;
     m.nu(0) = 1.5;
     CanFrame out;
-    ASSERT_EQ(protocol::NavStateCodec::encode(m, static_cast<std::uint8_t>(k), out), protocol::EncodeStatus::kOk);
+    ASSERT_EQ(protocol::NavStateCodec::encode(m, static_cast<std::uint8_t>(k), out),
+              protocol::EncodeStatus::kOk);
     bus.setTimeNs(k * 1'000'000ULL);
     ASSERT_EQ(sim.send(out), IoResult::kOk);
     CanFrame in;
