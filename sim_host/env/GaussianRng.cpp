@@ -11,7 +11,7 @@ namespace {
 constexpr std::uint64_t kGoldenGamma = 0x9E3779B97F4A7C15ULL;
 constexpr std::uint64_t kMix1 = 0xBF58476D1CE4E5B9ULL;
 constexpr std::uint64_t kMix2 = 0x94D049BB133111EBULL;
-constexpr int kMantissaBits = 53;                         //!< IEEE double significand
+constexpr int kMantissaBits = 53;                        //!< IEEE double significand
 constexpr Scalar kInv2Pow53 = 1.0 / 9007199254740992.0;  //!< 2⁻⁵³
 }  // namespace
 

@@ -50,8 +50,8 @@ void OceanCurrent::advance(Scalar t_s) {
   if (params_.mode != CurrentMode::kGaussMarkov) {
     return;
   }
-  const Scalar speed = gaussMarkovStep(state_.speed_mps, params_.speed_m_s,
-                                       params_.speed_time_constant_s, params_.speed_sigma_m_s, dt_s, rng_);
+  const Scalar speed = gaussMarkovStep(state_.speed_mps, params_.speed_m_s, params_.speed_time_constant_s,
+                                       params_.speed_sigma_m_s, dt_s, rng_);
   const Scalar direction =
       gaussMarkovStep(state_.direction_rad, params_.direction_rad, params_.direction_time_constant_s,
                       params_.direction_sigma_rad, dt_s, rng_);
@@ -71,7 +71,9 @@ NpsCurrent OceanCurrent::sampleMss(Scalar t_s) {
   return state_;
 }
 
-Vector3 OceanCurrent::ned() const { return toNed(state_); }
+Vector3 OceanCurrent::ned() const {
+  return toNed(state_);
+}
 
 Vector3 OceanCurrent::toNed(const NpsCurrent& c) {
   return {c.speed_mps * std::cos(c.direction_rad), c.speed_mps * std::sin(c.direction_rad), c.heave_mps};

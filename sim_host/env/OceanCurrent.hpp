@@ -1,8 +1,8 @@
 // OceanCurrent.hpp — the water current the plant sees (SPEC §3): constant, or slowly varying with a
-// first-order Gauss–Markov process on speed and direction (Fossen 2021 §10.3, ocean currents: V̇_c + μ V_c = w with
-// V_min ≤ V_c ≤ V_max; here mean-reverting around a mean speed/direction), seeded and bounded.
-// Outputs both the NED vector (BlueRov2Heavy) and MSS's (V_c, β_Vc, w_c) form, NpsCurrent (NPS AUV model).
-// Note: MSS applies w_c along BODY z, the NED vector puts it along NED down; equal when level.
+// first-order Gauss–Markov process on speed and direction (Fossen 2021 §10.3, ocean currents: V̇_c + μ V_c = w
+// with V_min ≤ V_c ≤ V_max; here mean-reverting around a mean speed/direction), seeded and bounded. Outputs
+// both the NED vector (BlueRov2Heavy) and MSS's (V_c, β_Vc, w_c) form, NpsCurrent (NPS AUV model). Note: MSS
+// applies w_c along BODY z, the NED vector puts it along NED down; equal when level.
 #pragma once
 
 #include <cstdint>
@@ -22,9 +22,9 @@ enum class CurrentMode : std::uint8_t {
 
 struct OceanCurrentParams {
   CurrentMode mode = CurrentMode::kConstant;
-  Scalar speed_m_s = 0.0;       //!< mean horizontal speed V_c [m/s], ≥ 0
-  Scalar direction_rad = 0.0;   //!< mean direction β_Vc [rad]
-  Scalar vertical_m_s = 0.0;    //!< w_c [m/s], NED down, constant in both modes
+  Scalar speed_m_s = 0.0;      //!< mean horizontal speed V_c [m/s], ≥ 0
+  Scalar direction_rad = 0.0;  //!< mean direction β_Vc [rad]
+  Scalar vertical_m_s = 0.0;   //!< w_c [m/s], NED down, constant in both modes
   // Gauss–Markov (mode kGaussMarkov). Each process x: dx = −(x − x̄)/T dt + σ √(2/T) dW (stationary std σ),
   // exact discretisation x⁺ = x̄ + (x − x̄) a + σ √(1 − a²) n, a = e^{−Δt/T}, n ~ N(0, 1); then clamped.
   Scalar speed_time_constant_s = 300.0;      //!< T of the speed process (1/μ) [s]

@@ -83,11 +83,11 @@ Vector6 BlueRov2Heavy::restoring(const Vector6& eta) const {
   const Scalar my = -params_.cb_m.y() * b;  // y_g W − y_b B [N m]
   const Scalar mz = -params_.cb_m.z() * b;  // z_g W − z_b B [N m]
   Vector6 g;
-  g << (w - b) * sth,                             //
-      -(w - b) * cth * sphi,                      //
-      -(w - b) * cth * cphi,                      //
-      -my * cth * cphi + mz * cth * sphi,         //
-      mz * sth + mx * cth * cphi,                 //
+  g << (w - b) * sth,                      //
+      -(w - b) * cth * sphi,               //
+      -(w - b) * cth * cphi,               //
+      -my * cth * cphi + mz * cth * sphi,  //
+      mz * sth + mx * cth * cphi,          //
       -mx * cth * sphi - my * sth;
   return g;
 }

@@ -67,7 +67,7 @@ class BlueRov2Heavy {
   BlueRov2HeavyParams params_;
   Matrix6 mass_;
   Matrix6 mass_inverse_;
-  Vector3 added_mass_linear_kg_;     //!< diag(A₁₁) = −[X_u̇ Y_v̇ Z_ẇ] [kg]
+  Vector3 added_mass_linear_kg_;      //!< diag(A₁₁) = −[X_u̇ Y_v̇ Z_ẇ] [kg]
   Vector3 added_mass_angular_kg_m2_;  //!< diag(A₂₂) = −[K_ṗ M_q̇ N_ṙ] [kg m²]
 };
 

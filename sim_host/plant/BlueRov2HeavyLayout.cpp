@@ -22,7 +22,7 @@ core::ThrusterLayout blueRov2HeavyLayout() {
       {vx, vy, vz}, {vx, -vy, vz}, {-vx, vy, vz}, {-vx, -vy, vz},  // T5…T8
   };
   const Vector3 directions[brh::kThrusterCount] = {
-      {h, -h, 0.0}, {h, h, 0.0}, {-h, -h, 0.0}, {-h, h, 0.0},              // T1…T4
+      {h, -h, 0.0},     {h, h, 0.0},      {-h, -h, 0.0},    {-h, h, 0.0},      // T1…T4
       {0.0, 0.0, -1.0}, {0.0, 0.0, -1.0}, {0.0, 0.0, -1.0}, {0.0, 0.0, -1.0},  // T5…T8
   };
   core::ThrusterLayout layout;

@@ -1,6 +1,6 @@
 // BlueRov2HeavyLayout.hpp — the BlueROV2 Heavy thruster layout (8 × Blue Robotics T200, reference/npsauv.md
-// §9.2) as a core::ThrusterLayout, so tests and the simulator's defaults need no config file. The TOML file in
-// config/vehicles/ (written separately) must carry the same numbers.
+// §9.2) as a core::ThrusterLayout, so tests and the simulator's defaults need no config file. The TOML file
+// in config/vehicles/ (written separately) must carry the same numbers.
 #pragma once
 
 #include "core/Types.hpp"

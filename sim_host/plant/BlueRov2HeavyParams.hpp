@@ -20,10 +20,10 @@ namespace bluerov2heavy {
 
 // --- Environment of the identification (fresh-water tank) -----------------------------------------
 inline constexpr Scalar kWaterDensity_kg_m3 = 1000.0;  //!< ρ [kg/m³], von Benzon 2022 Table A1
-inline constexpr Scalar kGravity_m_s2 = 9.82;           //!< g [m/s²], von Benzon 2022 Table A1
+inline constexpr Scalar kGravity_m_s2 = 9.82;          //!< g [m/s²], von Benzon 2022 Table A1
 
 // --- Rigid body ---------------------------------------------------------------------------------------
-inline constexpr Scalar kMass_kg = 13.5;              //!< m [kg], von Benzon 2022 Table A1
+inline constexpr Scalar kMass_kg = 13.5;               //!< m [kg], von Benzon 2022 Table A1
 inline constexpr Scalar kDisplacedVolume_m3 = 0.0134;  //!< ∇ [m³], von Benzon 2022 Table A1
 inline constexpr Scalar kIxx_kg_m2 = 0.26;             //!< I_x [kg m²], von Benzon 2022 Table A1
 inline constexpr Scalar kIyy_kg_m2 = 0.23;             //!< I_y [kg m²], von Benzon 2022 Table A1
@@ -45,29 +45,29 @@ inline constexpr Scalar kMqdot_kg_m2 = -0.135;  //!< M_q̇ [kg m²]
 inline constexpr Scalar kNrdot_kg_m2 = -0.222;  //!< N_ṙ [kg m²]
 
 // --- Linear damping (Fossen sign, negative) -----------------------------------------------------------
-inline constexpr Scalar kXu_n_s_m = -13.7;    //!< X_u [N s/m], von Benzon 2022 Table A1
-inline constexpr Scalar kYv_n_s_m = 0.0;      //!< Y_v [N s/m]
-inline constexpr Scalar kZw_n_s_m = -33.0;    //!< Z_w [N s/m]
-inline constexpr Scalar kKp_n_m_s = 0.0;      //!< K_p [N m s/rad]
-inline constexpr Scalar kMq_n_m_s = -0.8;     //!< M_q [N m s/rad]
-inline constexpr Scalar kNr_n_m_s = 0.0;      //!< N_r [N m s/rad]
+inline constexpr Scalar kXu_n_s_m = -13.7;  //!< X_u [N s/m], von Benzon 2022 Table A1
+inline constexpr Scalar kYv_n_s_m = 0.0;    //!< Y_v [N s/m]
+inline constexpr Scalar kZw_n_s_m = -33.0;  //!< Z_w [N s/m]
+inline constexpr Scalar kKp_n_m_s = 0.0;    //!< K_p [N m s/rad]
+inline constexpr Scalar kMq_n_m_s = -0.8;   //!< M_q [N m s/rad]
+inline constexpr Scalar kNr_n_m_s = 0.0;    //!< N_r [N m s/rad]
 
 // --- Quadratic damping (Fossen sign, negative) --------------------------------------------------------
-inline constexpr Scalar kXuu_n_s2_m2 = -141.0;   //!< X_|u|u [N s²/m²], von Benzon 2022 Table A1
-inline constexpr Scalar kYvv_n_s2_m2 = -217.0;   //!< Y_|v|v [N s²/m²]
-inline constexpr Scalar kZww_n_s2_m2 = -190.0;   //!< Z_|w|w [N s²/m²]
-inline constexpr Scalar kKpp_n_m_s2 = -1.19;     //!< K_|p|p [N m s²/rad²]
-inline constexpr Scalar kMqq_n_m_s2 = -0.47;     //!< M_|q|q [N m s²/rad²]
-inline constexpr Scalar kNrr_n_m_s2 = -1.5;      //!< N_|r|r [N m s²/rad²]
+inline constexpr Scalar kXuu_n_s2_m2 = -141.0;  //!< X_|u|u [N s²/m²], von Benzon 2022 Table A1
+inline constexpr Scalar kYvv_n_s2_m2 = -217.0;  //!< Y_|v|v [N s²/m²]
+inline constexpr Scalar kZww_n_s2_m2 = -190.0;  //!< Z_|w|w [N s²/m²]
+inline constexpr Scalar kKpp_n_m_s2 = -1.19;    //!< K_|p|p [N m s²/rad²]
+inline constexpr Scalar kMqq_n_m_s2 = -0.47;    //!< M_|q|q [N m s²/rad²]
+inline constexpr Scalar kNrr_n_m_s2 = -1.5;     //!< N_|r|r [N m s²/rad²]
 
 }  // namespace bluerov2heavy
 
 /// Parameters of the BlueRov2Heavy plant. Defaults are von Benzon et al. 2022 (constants above).
 /// The CG is at CO (r_g = 0), which the model's C_RB form relies on.
 struct BlueRov2HeavyParams {
-  Scalar mass_kg = bluerov2heavy::kMass_kg;                     //!< m [kg]
+  Scalar mass_kg = bluerov2heavy::kMass_kg;  //!< m [kg]
   Vector3 inertia_kg_m2{bluerov2heavy::kIxx_kg_m2, bluerov2heavy::kIyy_kg_m2,
-                        bluerov2heavy::kIzz_kg_m2};              //!< diag(I_x, I_y, I_z) about CO [kg m²]
+                        bluerov2heavy::kIzz_kg_m2};  //!< diag(I_x, I_y, I_z) about CO [kg m²]
   /// [X_u̇ Y_v̇ Z_ẇ K_ṗ M_q̇ N_ṙ], Fossen sign (≤ 0) [kg, kg m²]
   Vector6 added_mass{(Vector6() << bluerov2heavy::kXudot_kg, bluerov2heavy::kYvdot_kg,
                       bluerov2heavy::kZwdot_kg, bluerov2heavy::kKpdot_kg_m2, bluerov2heavy::kMqdot_kg_m2,
@@ -83,8 +83,8 @@ struct BlueRov2HeavyParams {
                              bluerov2heavy::kZww_n_s2_m2, bluerov2heavy::kKpp_n_m_s2,
                              bluerov2heavy::kMqq_n_m_s2, bluerov2heavy::kNrr_n_m_s2)
                                 .finished()};
-  Scalar weight_n = bluerov2heavy::kWeight_n;      //!< W [N]
-  Scalar buoyancy_n = bluerov2heavy::kBuoyancy_n;  //!< B [N]
+  Scalar weight_n = bluerov2heavy::kWeight_n;                                         //!< W [N]
+  Scalar buoyancy_n = bluerov2heavy::kBuoyancy_n;                                     //!< B [N]
   Vector3 cb_m{bluerov2heavy::kCbX_m, bluerov2heavy::kCbY_m, bluerov2heavy::kCbZ_m};  //!< r_b [m], FRD
 };
 

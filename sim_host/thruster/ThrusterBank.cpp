@@ -5,8 +5,8 @@
 
 namespace auv::sim {
 
-void ThrusterBank::init(const core::ThrusterLayout& layout, ThrusterDynamics dynamics,
-                        Scalar time_constant_s, Scalar command_timeout_s) {
+void ThrusterBank::init(const core::ThrusterLayout& layout, ThrusterDynamics dynamics, Scalar time_constant_s,
+                        Scalar command_timeout_s) {
   std::array<ThrusterModelParams, core::kMaxThrusters> params{};
   for (std::size_t i = 0; i < params.size(); ++i) {
     params[i].thruster = layout.thrusters[i];
@@ -46,6 +46,8 @@ const core::ThrusterVector& ThrusterBank::step(Scalar now_s, Scalar dt_s) {
   return thrusts_;
 }
 
-core::Vector6 ThrusterBank::wrench(const core::EffectivenessMatrix& b) const { return b * thrusts_; }
+core::Vector6 ThrusterBank::wrench(const core::EffectivenessMatrix& b) const {
+  return b * thrusts_;
+}
 
 }  // namespace auv::sim

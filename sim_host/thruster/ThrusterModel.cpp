@@ -18,7 +18,7 @@ constexpr Scalar kA2 = 89.0;      //!< [1/s]
 constexpr Scalar kA1 = 9258.0;    //!< [1/s²]
 constexpr Scalar kA0 = 108700.0;  //!< [1/s³]; b0 = a0 ⇒ unit DC gain
 
-constexpr int kExpmTaylorTerms = 20;   //!< Taylor terms after scaling to ‖·‖₁ ≤ 0.5: error < 0.5²¹/21! ≈ 1e-26
+constexpr int kExpmTaylorTerms = 20;  //!< Taylor terms after scaling to ‖·‖₁ ≤ 0.5: error < 0.5²¹/21! ≈ 1e-26
 constexpr int kExpmMaxSquarings = 64;  //!< bound of the scaling loop (‖A dt‖₁ < 2⁶³)
 constexpr Scalar kExpmScaledNorm = 0.5;
 
@@ -90,8 +90,7 @@ void ThrusterModel::discretise(Scalar dt_s) {
   const Matrix4 e = matrixExponential(augmented * dt_s);
   phi_ = e.topLeftCorner<3, 3>();
   gamma_ = e.topRightCorner<3, 1>();
-  first_order_decay_ =
-      params_.time_constant_s > 0.0 ? std::exp(-dt_s / params_.time_constant_s) : 0.0;
+  first_order_decay_ = params_.time_constant_s > 0.0 ? std::exp(-dt_s / params_.time_constant_s) : 0.0;
   discretised_dt_s_ = dt_s;
 }
 
@@ -133,14 +132,13 @@ Scalar ThrusterModel::step(Scalar now_s, Scalar dt_s) {
       first_order_state_n_ = target_n;
       break;
   }
-  thrust_n_ = std::clamp(unclampedOutput(), core::minThrust(params_.thruster),
-                         core::maxThrust(params_.thruster));
+  thrust_n_ =
+      std::clamp(unclampedOutput(), core::minThrust(params_.thruster), core::maxThrust(params_.thruster));
   return thrust_n_;
 }
 
 void ThrusterModel::setSteadyState(Scalar thrust_n) {
-  const Scalar t = std::clamp(thrust_n, core::minThrust(params_.thruster),
-                              core::maxThrust(params_.thruster));
+  const Scalar t = std::clamp(thrust_n, core::minThrust(params_.thruster), core::maxThrust(params_.thruster));
   first_order_state_n_ = t;
   state_ << t / kA0, 0.0, 0.0;  // ẋ = 0 ⇒ x₂ = x₃ = 0, a0 x₁ = u; y = b0 x₁ = u (b0 = a0)
   thrust_n_ = t;

@@ -48,8 +48,8 @@ class ThrusterModel {
 
   /// Advance the dynamics over [now_s, now_s + dt_s] with the target evaluated at now_s and held (ZOH);
   /// returns the thrust at now_s + dt_s [N], clamped to the curve's range [minThrust, maxThrust] (a guard:
-  /// K(s) has an oscillatory pair, and a propeller cannot exceed its full-command thrust). O(1); a change of dt_s
-  /// recomputes the 4×4 discretisation (bounded, no allocation).
+  /// K(s) has an oscillatory pair, and a propeller cannot exceed its full-command thrust). O(1); a change of
+  /// dt_s recomputes the 4×4 discretisation (bounded, no allocation).
   Scalar step(Scalar now_s, Scalar dt_s);
 
   /// Thrust after the last step [N].
@@ -70,13 +70,13 @@ class ThrusterModel {
   [[nodiscard]] Scalar unclampedOutput() const;
 
   ThrusterModelParams params_{};
-  Scalar command_ = 0.0;          //!< last accepted command [-]
-  Scalar command_time_s_ = 0.0;   //!< when it arrived [s]
+  Scalar command_ = 0.0;         //!< last accepted command [-]
+  Scalar command_time_s_ = 0.0;  //!< when it arrived [s]
   bool has_command_ = false;
-  Scalar thrust_n_ = 0.0;         //!< output after the last step [N]
-  Scalar first_order_state_n_ = 0.0;  //!< first-order / static state [N]
-  Vector3 state_ = Vector3::Zero();   //!< third-order state, controllable canonical form
-  Scalar discretised_dt_s_ = -1.0;    //!< dt of phi_/gamma_ (−1: not yet computed)
+  Scalar thrust_n_ = 0.0;              //!< output after the last step [N]
+  Scalar first_order_state_n_ = 0.0;   //!< first-order / static state [N]
+  Vector3 state_ = Vector3::Zero();    //!< third-order state, controllable canonical form
+  Scalar discretised_dt_s_ = -1.0;     //!< dt of phi_/gamma_ (−1: not yet computed)
   Matrix3 phi_ = Matrix3::Identity();  //!< e^{A dt}
   Vector3 gamma_ = Vector3::Zero();    //!< ∫₀^dt e^{A s} ds B
   Scalar first_order_decay_ = 0.0;     //!< e^{−dt/τ}

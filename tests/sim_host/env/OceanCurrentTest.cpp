@@ -80,7 +80,7 @@ TEST(OceanCurrent, GaussMarkovStaysWithinBoundsAndVariesSlowly) {
   Scalar largest_speed_step = 0.0;
   NpsCurrent previous = c.sampleMss(0.0);
   EXPECT_EQ(previous.speed_mps, p.speed_m_s);  // starts at the mean
-  for (int i = 1; i <= 100000; ++i) {  // 10⁴ s ≈ 170 time constants
+  for (int i = 1; i <= 100000; ++i) {          // 10⁴ s ≈ 170 time constants
     const NpsCurrent m = c.sampleMss(dt * i);
     v_min = std::min(v_min, m.speed_mps);
     v_max = std::max(v_max, m.speed_mps);
@@ -99,7 +99,8 @@ TEST(OceanCurrent, GaussMarkovStaysWithinBoundsAndVariesSlowly) {
   EXPECT_NEAR(v_min, p.speed_min_m_s, 1e-12);
   EXPECT_NEAR(v_max, p.speed_max_m_s, 1e-12);
   // … but slowly: per 0.1 s step the increment std is σ √(1 − e^{−2Δt/T}) ≈ 5.8e-3 m/s; 6σ bound.
-  const Scalar step_sigma = p.speed_sigma_m_s * std::sqrt(1.0 - std::exp(-2.0 * dt / p.speed_time_constant_s));
+  const Scalar step_sigma =
+      p.speed_sigma_m_s * std::sqrt(1.0 - std::exp(-2.0 * dt / p.speed_time_constant_s));
   EXPECT_LT(largest_speed_step, 6.0 * step_sigma);
 }
 

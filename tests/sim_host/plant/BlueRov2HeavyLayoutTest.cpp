@@ -18,10 +18,9 @@ TEST(BlueRov2HeavyLayout, GeometryMatchesReferenceMomentRows) {
   EXPECT_TRUE(core::layoutValid(layout));
   const core::EffectivenessMatrix b = core::buildEffectiveness(layout);
   // reference/npsauv.md §9.2: (K, M, N) rows per thruster, rounded to 4 decimals there.
-  const Scalar kmn[8][3] = {{0.0601, 0.0601, -0.1888}, {-0.0601, 0.0601, 0.1888},
-                            {0.0601, -0.0601, 0.1888}, {-0.0601, -0.0601, -0.1888},
-                            {-0.218, 0.12, 0.0},       {0.218, 0.12, 0.0},
-                            {-0.218, -0.12, 0.0},      {0.218, -0.12, 0.0}};
+  const Scalar kmn[8][3] = {{0.0601, 0.0601, -0.1888},   {-0.0601, 0.0601, 0.1888}, {0.0601, -0.0601, 0.1888},
+                            {-0.0601, -0.0601, -0.1888}, {-0.218, 0.12, 0.0},       {0.218, 0.12, 0.0},
+                            {-0.218, -0.12, 0.0},        {0.218, -0.12, 0.0}};
   const Scalar h = 1.0 / std::sqrt(2.0);
   const Scalar xyz[8][3] = {{h, -h, 0.0},     {h, h, 0.0},      {-h, -h, 0.0},    {-h, h, 0.0},
                             {0.0, 0.0, -1.0}, {0.0, 0.0, -1.0}, {0.0, 0.0, -1.0}, {0.0, 0.0, -1.0}};

@@ -213,11 +213,11 @@ TEST(BlueRov2Heavy, RelativeVelocityFormEqualsAbsoluteForm) {
 TEST(BlueRov2Heavy, VehicleDriftingWithCurrentFeelsNoHydrodynamicForce) {
   const BlueRov2Heavy rov;
   Vector6 eta = Vector6::Zero();
-  eta[5] = 0.5 * 3.141592653589793;  // heading East
+  eta[5] = 0.5 * 3.141592653589793;      // heading East
   const Vector3 current(0.3, 0.0, 0.0);  // flowing North
   const Vector6 nu_c = rov.bodyCurrent(eta, current);
   EXPECT_NEAR(nu_c[0], 0.0, 1e-15);
-  EXPECT_NEAR(nu_c[1], -0.3, 1e-15);  // North is to port when heading East
+  EXPECT_NEAR(nu_c[1], -0.3, 1e-15);       // North is to port when heading East
   const Vector6 tau = rov.restoring(eta);  // trim the net weight
   EXPECT_LT(rov.nuDot(eta, nu_c, tau, current).norm(), 1e-15);
   // Holding station (ν = 0) in the current: drag pushes the vehicle downstream.
@@ -315,8 +315,7 @@ TEST(BlueRov2Heavy, NeutralDepthDriftFollowsNetWeightThroughMassAndDamping) {
   EXPECT_NEAR(w_terminal, 0.025896, 1e-6);
   EXPECT_GT(x[2], 1.4);  // sinks ≈ 1.5 m in a minute
   // Level attitude and no horizontal motion: the net weight acts through CO.
-  EXPECT_LT(x.segment<2>(0).norm() + x.segment<3>(3).norm() + x.segment<2>(6).norm() +
-                x.segment<3>(9).norm(),
+  EXPECT_LT(x.segment<2>(0).norm() + x.segment<3>(3).norm() + x.segment<2>(6).norm() + x.segment<3>(9).norm(),
             1e-12);
 }
 

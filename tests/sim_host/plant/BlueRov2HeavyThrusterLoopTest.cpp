@@ -56,9 +56,10 @@ TEST(BlueRov2HeavyThrusterLoop, SurgeWrenchThroughThrustersReachesTerminalSpeedL
   }
   // −(X_u + X_|u|u u) u = X ⇒ 141 u² + 13.7 u − 20 = 0 (reference/npsauv.md §9.2).
   const Scalar u_terminal = (-13.7 + std::sqrt(13.7 * 13.7 + 4.0 * 141.0 * surge_n)) / (2.0 * 141.0);
-  std::printf("surge %.1f N through 8 T200: u = %.6f m/s (analytic %.6f), x = %.3f m, depth drift %.2e m, "
-              "pitch %.2e rad\n",
-              surge_n, x[6], u_terminal, x[0], x[2], x[4]);
+  std::printf(
+      "surge %.1f N through 8 T200: u = %.6f m/s (analytic %.6f), x = %.3f m, depth drift %.2e m, "
+      "pitch %.2e rad\n",
+      surge_n, x[6], u_terminal, x[0], x[2], x[4]);
   EXPECT_NEAR(x[6], u_terminal, 1e-6);
   EXPECT_GT(x[0], 25.0 * u_terminal);  // it went forward (North, heading 0)
   // Depth held: the thrusters' transient is common to all, so only a tiny transient depth change.

@@ -22,8 +22,8 @@ TEST(ThrusterBank, SettledWrenchEqualsEffectivenessTimesRequestedThrust) {
   for (int i = 0; i < layout.count; ++i) {
     commands[i] = core::thrustToCommand(layout.thrusters[static_cast<std::size_t>(i)], requested[i]);
   }
-  for (const ThrusterDynamics d : {ThrusterDynamics::kStatic, ThrusterDynamics::kFirstOrder,
-                                   ThrusterDynamics::kThirdOrderVonBenzon}) {
+  for (const ThrusterDynamics d :
+       {ThrusterDynamics::kStatic, ThrusterDynamics::kFirstOrder, ThrusterDynamics::kThirdOrderVonBenzon}) {
     ThrusterBank bank;
     bank.init(layout, d, 0.02, 0.1);
     EXPECT_EQ(bank.count(), 8);

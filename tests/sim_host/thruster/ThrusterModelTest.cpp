@@ -1,6 +1,6 @@
-// ThrusterModelTest.cpp — the simulated thruster/ESC must (1) settle on exactly the thrust the allocator asked
-// for through its curve inversion, for every dynamics kind, (2) honour deadband and saturation of the shared
-// curve, (3) fail safe to zero thrust after the command timeout and not before, and (4) reproduce von
+// ThrusterModelTest.cpp — the simulated thruster/ESC must (1) settle on exactly the thrust the allocator
+// asked for through its curve inversion, for every dynamics kind, (2) honour deadband and saturation of the
+// shared curve, (3) fail safe to zero thrust after the command timeout and not before, and (4) reproduce von
 // Benzon's third-order K(s): unit DC gain and the continuous step response at sample points.
 #include "sim_host/thruster/ThrusterModel.hpp"
 
@@ -20,7 +20,9 @@ namespace {
 
 constexpr Scalar kDt = 1e-3;  //!< sim step [s]
 
-core::ThrusterParams t200() { return blueRov2HeavyLayout().thrusters[0]; }
+core::ThrusterParams t200() {
+  return blueRov2HeavyLayout().thrusters[0];
+}
 
 /// Asymmetric quadratic thruster with a deadband (T200-like numbers of reference/allocation.md).
 core::ThrusterParams quadraticWithDeadband() {
@@ -32,8 +34,7 @@ core::ThrusterParams quadraticWithDeadband() {
   return p;
 }
 
-ThrusterModelParams modelParams(const core::ThrusterParams& t, ThrusterDynamics d,
-                                Scalar timeout_s = 1.0) {
+ThrusterModelParams modelParams(const core::ThrusterParams& t, ThrusterDynamics d, Scalar timeout_s = 1.0) {
   ThrusterModelParams p;
   p.thruster = t;
   p.dynamics = d;
@@ -258,8 +259,7 @@ TEST(ThrusterModel, ThirdOrderOutputStaysInTheCurveRangeOnReversal) {
 }
 
 TEST(ThrusterModel, SteadyStateInitialisation) {
-  for (const ThrusterDynamics d :
-       {ThrusterDynamics::kFirstOrder, ThrusterDynamics::kThirdOrderVonBenzon}) {
+  for (const ThrusterDynamics d : {ThrusterDynamics::kFirstOrder, ThrusterDynamics::kThirdOrderVonBenzon}) {
     ThrusterModel m;
     m.init(modelParams(t200(), d));
     m.setSteadyState(-7.5);
