@@ -10,6 +10,7 @@
 #include <array>
 #include <charconv>
 #include <cstddef>
+#include <exception>
 #include <iostream>
 #include <string>
 #include <string_view>
@@ -64,9 +65,7 @@ std::string shortest(double value) {
   return std::string(buffer.data(), result.ptr);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   CLI::App app{"Evaluate the plant state derivative for golden-CSV rows read from stdin"};
   std::string vehicle = "npsauv";
   std::string variant = "mss";
@@ -139,7 +138,7 @@ int main(int argc, char** argv) {
       x[i] = values[static_cast<std::size_t>(i)];
     }
     for (int i = 0; i < 5; ++i) {
-      ui[i] = values[static_cast<std::size_t>(17 + i)];
+      ui[i] = values[17U + static_cast<std::size_t>(i)];
     }
     const auv::sim::NpsCurrent current{values[22], values[23], values[24]};
     const auv::sim::State17 xdot = model.derivative(x, ui, current);
@@ -153,4 +152,15 @@ int main(int argc, char** argv) {
     std::cout << '\n';
   }
   return std::cout ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "auv_plant_eval: " << e.what() << '\n';
+    return 1;
+  }
 }
