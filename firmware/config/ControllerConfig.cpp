@@ -42,6 +42,7 @@ void readGains(TomlReader& root, core::NnControllerParams& p) {
   }
   t->readVector("kv", p.kv, Presence::kRequired, NumberCheck::positive());
   t->readVector("lambda", p.lambda, Presence::kRequired, NumberCheck::positive());
+  t->readVector("inertia_scale", p.inertia_scale, Presence::kOptional, NumberCheck::positive());
   t->finish();
 }
 

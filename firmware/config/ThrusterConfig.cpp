@@ -60,6 +60,8 @@ void readAllocation(TomlReader& root, int count, core::AllocationParams& a) {
   t->readInt("max_redistribution_iterations", a.max_redistribution_iterations, Presence::kOptional, 1,
              core::kMaxThrusters);
   t->readDouble("dt_s", a.dt_s, Presence::kOptional, NumberCheck::leftOpen(0.0, kMaxAllocationStep_s));
+  t->readDouble("characteristic_length_m", a.characteristic_length_m, Presence::kOptional,
+                NumberCheck::nonNegative());
   t->finish();
 }
 

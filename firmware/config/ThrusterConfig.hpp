@@ -18,6 +18,7 @@
 //     weights               [count] > 0 (cost Σ w_i f_i²), default all 1  opt
 //     max_redistribution_iterations  1 … kMaxThrusters                    opt
 //     dt_s                  (0, 0.1] [s]                                  opt
+//     characteristic_length_m  >= 0 [m], lever arm of the wrench-direction metric; 0 = RMS lever arm  opt
 //
 // Cross-check: the effectiveness matrix B = [d_i; r_i × d_i] (core/allocation/ThrusterEffectiveness) must
 // have rank 6, else error on key "thruster": "effectiveness matrix has rank k < 6 …".

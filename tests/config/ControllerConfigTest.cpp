@@ -50,6 +50,7 @@ TEST(ControllerConfig, PaperFileEqualsTheNnParamsDefaultsField_by_field) {
   EXPECT_EQ(p.seed, d.seed);
   EXPECT_EQ(p.weight_norm_limit, d.weight_norm_limit);
   EXPECT_EQ(p.dt_s, d.dt_s);
+  EXPECT_EQ(p.inertia_scale, d.inertia_scale);
 }
 
 TEST(ControllerConfig, BlueRovFileLoadsWithItsOwnSmallerGains) {
@@ -103,6 +104,17 @@ TEST(ControllerConfig, OptionalKeysKeepTheirDefaultsAndIntegersAreAccepted) {
   EXPECT_EQ(p.input_scale, d.input_scale);  // [input_scale] omitted
   EXPECT_EQ(p.dt_s, d.dt_s);
   EXPECT_EQ(p.weight_norm_limit, d.weight_norm_limit);
+  EXPECT_EQ(p.inertia_scale, d.inertia_scale);
+}
+
+TEST(ControllerConfig, InertiaScaleIsReadWhenGiven) {
+  const std::string text = test::replaceOnce(kMinimal, "lambda = [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]",
+                                             "lambda = [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]\n"
+                                             "inertia_scale = [6023.3, 9639.9, 23755.3, 4181.25, 50022.3, 20874.1]");
+  const Loaded<core::NnControllerParams> l = loadController(test::writeTemp("inertia_controller.toml", text));
+  ASSERT_TRUE(l.ok()) << describe(l.errors);
+  EXPECT_EQ(l.value->inertia_scale(core::kX), 6023.3);
+  EXPECT_EQ(l.value->inertia_scale(core::kYaw), 20874.1);
 }
 
 TEST(ControllerConfig, InputScaleBlocksAreIndependent) {

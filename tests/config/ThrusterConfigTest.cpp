@@ -121,6 +121,7 @@ TEST(ThrusterConfig, AllocationSettingsAndNamesAreRead) {
   EXPECT_EQ(cfg.allocation.weights.head<8>(), (Eigen::Matrix<double, 8, 1>::Ones()));
   EXPECT_EQ(cfg.allocation.max_redistribution_iterations, 8);
   EXPECT_EQ(cfg.allocation.dt_s, 0.001);
+  EXPECT_EQ(cfg.allocation.characteristic_length_m, 0.0);
   EXPECT_EQ(cfg.names[4], "T5_bow_vertical_port");
   EXPECT_EQ(cfg.layout.thrusters[4].position_m, core::Vector3(1.5, -0.14, 0.0));
   EXPECT_EQ(cfg.layout.thrusters[0].deadband_command, 0.02);
