@@ -122,10 +122,12 @@ void readControllerConfig(TomlReader& reader, core::NnControllerParams& out) {
   readRobust(reader, p);
   readInputScale(reader, p);
   const bool init_ok = readInit(reader, p);
-  if (mode_ok && init_ok && p.mode == core::ControllerMode::kNn && p.init_v_range == 0.0 && p.init_w_range == 0.0) {
-    reader.error("init", "v_range and w_range are both 0: with zero V̂ and Ŵ every hidden unit gets the same "
-                         "update and they stay identical forever (SPEC §2.1); randomise at least one" +
-                             reader.lineOf("init"));
+  if (mode_ok && init_ok && p.mode == core::ControllerMode::kNn && p.init_v_range == 0.0 &&
+      p.init_w_range == 0.0) {
+    reader.error("init",
+                 "v_range and w_range are both 0: with zero V̂ and Ŵ every hidden unit gets the same "
+                 "update and they stay identical forever (SPEC §2.1); randomise at least one" +
+                     reader.lineOf("init"));
   }
   reader.finish();
 }

@@ -7,7 +7,8 @@
 //                                                                 another compile-time N_h
 //   dt_s          (0, 0.1]   tuning-law Euler step [s]           opt
 //   [gains]       kv = [6] > 0 [N s/m | N m s/rad], lambda = [6] > 0 [1/s]                  required
-//                 inertia_scale = [6] > 0 [kg | kg m²] (opt, default 1 = the paper literally; see NnParams.hpp)
+//                 inertia_scale = [6] > 0 [kg | kg m²] (opt, default 1 = the paper literally; see
+//                 NnParams.hpp)
 //   [tuning]      f_gain > 0, g_gain > 0, kappa >= 0                                         required
 //   [robust]      kz >= 0, z_bound >= 0, weight_norm_limit >= 0 (opt, 0 = off)               required
 //   [input_scale] eta_d_dot, eta_d_ddot, eta_d, eta_dot, eta: [6] each >= 0 (opt per block)  opt

@@ -12,13 +12,13 @@ namespace auv::config {
 
 template <class T>
 struct Loaded {
-  std::optional<T> value;          //!< set only when errors is empty
+  std::optional<T> value;           //!< set only when errors is empty
   std::vector<ConfigError> errors;  //!< every problem found, in file order where possible
 
   [[nodiscard]] bool ok() const { return value.has_value() && errors.empty(); }
 
   /// The value if there are no errors, else no value and the errors ("nothing partial").
-  [[nodiscard]] static Loaded fromParts(T candidate, std::vector<ConfigError> found) {
+  [[nodiscard]] static Loaded fromParts(T candidate, std::vector<ConfigError>&& found) {
     Loaded out;
     if (found.empty()) {
       out.value = std::move(candidate);
@@ -27,7 +27,7 @@ struct Loaded {
     return out;
   }
 
-  [[nodiscard]] static Loaded failure(std::vector<ConfigError> found) {
+  [[nodiscard]] static Loaded failure(std::vector<ConfigError>&& found) {
     Loaded out;
     out.errors = std::move(found);
     return out;

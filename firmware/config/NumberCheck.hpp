@@ -21,11 +21,15 @@ struct NumberCheck {
   [[nodiscard]] static constexpr NumberCheck nonNegative() {  // [0, ∞)
     return NumberCheck{0.0, std::numeric_limits<double>::infinity(), true, true};
   }
-  [[nodiscard]] static constexpr NumberCheck closed(double lo, double hi) { return NumberCheck{lo, hi, true, true}; }
+  [[nodiscard]] static constexpr NumberCheck closed(double lo, double hi) {
+    return NumberCheck{lo, hi, true, true};
+  }
   [[nodiscard]] static constexpr NumberCheck halfOpen(double lo, double hi) {  // [lo, hi)
     return NumberCheck{lo, hi, true, false};
   }
-  [[nodiscard]] static constexpr NumberCheck open(double lo, double hi) { return NumberCheck{lo, hi, false, false}; }
+  [[nodiscard]] static constexpr NumberCheck open(double lo, double hi) {
+    return NumberCheck{lo, hi, false, false};
+  }
   [[nodiscard]] static constexpr NumberCheck leftOpen(double lo, double hi) {  // (lo, hi]
     return NumberCheck{lo, hi, false, true};
   }

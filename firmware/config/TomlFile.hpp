@@ -15,7 +15,8 @@ namespace auv::config {
 
 /// The parsed document, or nothing and one error appended to `errors`: "cannot read file" or
 /// "TOML syntax error at line L, column C: <parser message>".
-[[nodiscard]] std::optional<toml::table> parseTomlFile(const std::string& path, std::vector<ConfigError>& errors);
+[[nodiscard]] std::optional<toml::table> parseTomlFile(const std::string& path,
+                                                       std::vector<ConfigError>& errors);
 
 /// Same for text already in memory; `source_name` is used as the file name in messages.
 [[nodiscard]] std::optional<toml::table> parseTomlText(std::string_view text, const std::string& source_name,

@@ -21,7 +21,9 @@ std::string TomlReader::keyPath(std::string_view key) const {
   return prefix_ + "." + std::string(key);
 }
 
-bool TomlReader::has(std::string_view key) const { return table_->get(key) != nullptr; }
+bool TomlReader::has(std::string_view key) const {
+  return table_->get(key) != nullptr;
+}
 
 void TomlReader::error(std::string_view key, std::string reason) {
   errors_->push_back(ConfigError{file_, keyPath(key), std::move(reason)});
@@ -129,8 +131,8 @@ bool TomlReader::readInt(std::string_view key, std::int64_t& out, Presence prese
   }
   const std::int64_t v = i->get();
   if (v < min || v > max) {
-    error(key, "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " + std::to_string(v) +
-                   lineOf(*node));
+    error(key, "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " +
+                   std::to_string(v) + lineOf(*node));
     return false;
   }
   out = v;
@@ -191,8 +193,8 @@ bool TomlReader::readNumbers(std::string_view key, double* out, int count, Prese
     return false;
   }
   if (arr->size() != static_cast<std::size_t>(count)) {
-    error(key, expected + ", got " + std::to_string(arr->size()) + " element" + (arr->size() == 1 ? "" : "s") +
-                   lineOf(*node));
+    error(key, expected + ", got " + std::to_string(arr->size()) + " element" +
+                   (arr->size() == 1 ? "" : "s") + lineOf(*node));
     return false;
   }
   std::vector<double> values(static_cast<std::size_t>(count));
@@ -220,7 +222,8 @@ bool TomlReader::readNumbers(std::string_view key, double* out, int count, Prese
   return ok;
 }
 
-bool TomlReader::readUnitVector3(std::string_view key, core::Vector3& out, Presence presence, double tolerance) {
+bool TomlReader::readUnitVector3(std::string_view key, core::Vector3& out, Presence presence,
+                                 double tolerance) {
   core::Vector3 d = out;
   if (!readNumbers(key, d.data(), 3, presence)) {
     return false;
@@ -230,8 +233,9 @@ bool TomlReader::readUnitVector3(std::string_view key, core::Vector3& out, Prese
   }
   const double norm = d.norm();
   if (!(std::abs(norm - 1.0) <= tolerance)) {
-    error(key, "must be a unit vector (|d| = 1 within " + formatNumber(tolerance) + "), got |d| = " +
-                   formatNumber(norm) + "; write the components with enough digits (1/sqrt(2) = 0.7071067811865476)" +
+    error(key, "must be a unit vector (|d| = 1 within " + formatNumber(tolerance) +
+                   "), got |d| = " + formatNumber(norm) +
+                   "; write the components with enough digits (1/sqrt(2) = 0.7071067811865476)" +
                    lineOf(key));
     return false;
   }
@@ -277,8 +281,8 @@ std::vector<TomlReader> TomlReader::tableArray(std::string_view key, Presence pr
     return out;
   }
   if (arr->size() < min_count || arr->size() > max_count) {
-    error(key, "expected " + std::to_string(min_count) + " to " + std::to_string(max_count) + " entries, got " +
-                   std::to_string(arr->size()) + lineOf(*node));
+    error(key, "expected " + std::to_string(min_count) + " to " + std::to_string(max_count) +
+                   " entries, got " + std::to_string(arr->size()) + lineOf(*node));
   }
   const std::size_t n = std::min(arr->size(), max_count);
   out.reserve(n);
@@ -303,8 +307,8 @@ void TomlReader::finish() {
       allowed += allowed.empty() ? "" : ", ";
       allowed += known;
     }
-    const std::string hint = allowed.empty() ? std::string(" (this table takes no keys)")
-                                             : " (expected one of: " + allowed + ")";
+    const std::string hint =
+        allowed.empty() ? std::string(" (this table takes no keys)") : " (expected one of: " + allowed + ")";
     error(name, "unknown key" + hint + lineOf(node));
   }
 }

@@ -43,7 +43,8 @@ class TomlReader {
  public:
   /// `prefix` is this table's full key ("" for the document root, "thruster[3]" for an array element).
   /// `errors` must outlive the reader and every reader made from it.
-  TomlReader(const toml::table& table, std::string file, std::string prefix, std::vector<ConfigError>& errors);
+  TomlReader(const toml::table& table, std::string file, std::string prefix,
+             std::vector<ConfigError>& errors);
 
   [[nodiscard]] const std::string& file() const { return file_; }
   [[nodiscard]] const std::string& prefix() const { return prefix_; }
@@ -60,7 +61,8 @@ class TomlReader {
 
   bool readDouble(std::string_view key, double& out, Presence presence,
                   const NumberCheck& check = NumberCheck::anyFinite());
-  bool readInt(std::string_view key, std::int64_t& out, Presence presence, std::int64_t min, std::int64_t max);
+  bool readInt(std::string_view key, std::int64_t& out, Presence presence, std::int64_t min,
+               std::int64_t max);
   bool readInt(std::string_view key, int& out, Presence presence, int min, int max);
   bool readBool(std::string_view key, bool& out, Presence presence);
   /// Strings must be non-empty unless allow_empty.
@@ -111,8 +113,8 @@ class TomlReader {
 
   /// An array of tables `[[key]]` with min_count … max_count entries, as readers named "key[i]". Returns at
   /// most max_count readers (the loader's capacity) even when there are more (that is an error too).
-  [[nodiscard]] std::vector<TomlReader> tableArray(std::string_view key, Presence presence, std::size_t min_count,
-                                                   std::size_t max_count);
+  [[nodiscard]] std::vector<TomlReader> tableArray(std::string_view key, Presence presence,
+                                                   std::size_t min_count, std::size_t max_count);
 
   /// Accept `key` as known without reading it (for a key that cannot be checked because something it
   /// depends on is already in error). Does not validate anything.
@@ -124,7 +126,8 @@ class TomlReader {
 
  private:
   /// Error for a string that is none of the accepted spellings.
-  void unknownChoice(std::string_view key, const std::string& text, const std::string_view* names, std::size_t count);
+  void unknownChoice(std::string_view key, const std::string& text, const std::string_view* names,
+                     std::size_t count);
   /// The node, marking the key as known. Missing + required → error and nullptr.
   const toml::node* lookup(std::string_view key, Presence presence);
   static std::string lineOf(const toml::node& node);

@@ -22,7 +22,9 @@ constexpr std::array<EnumName<core::ReferenceMode>, 3> kModeNames{{
 
 constexpr double kHalfPi = std::numbers::pi / 2.0;  //!< ZYX Euler singularity at θ = ±π/2 [rad]
 
-Presence requiredIf(bool condition) { return condition ? Presence::kRequired : Presence::kOptional; }
+Presence requiredIf(bool condition) {
+  return condition ? Presence::kRequired : Presence::kOptional;
+}
 
 /// Error when a pitch target reaches the Euler singularity.
 void checkPitch(TomlReader& t, std::string_view key, double pitch_rad) {
@@ -42,7 +44,8 @@ void readFilter(TomlReader& root, core::ReferenceParams& p) {
 }
 
 void readHold(TomlReader& root, core::ReferenceParams& p, bool mode_ok) {
-  std::optional<TomlReader> t = root.table("hold", requiredIf(mode_ok && p.mode == core::ReferenceMode::kHold));
+  std::optional<TomlReader> t =
+      root.table("hold", requiredIf(mode_ok && p.mode == core::ReferenceMode::kHold));
   if (!t) {
     return;
   }
@@ -66,8 +69,9 @@ void readSquareWave(TomlReader& root, core::ReferenceParams& p, bool mode_ok) {
   if (ok) {
     const double extreme = std::abs(s.offset(core::kPitch)) + s.amplitude(core::kPitch);
     if (!(extreme < kHalfPi)) {
-      t->error("amplitude", "pitch |offset| + amplitude must stay below pi/2 rad (ZYX Euler singularity); got " +
-                                formatNumber(extreme) + " rad" + t->lineOf("amplitude"));
+      t->error("amplitude",
+               "pitch |offset| + amplitude must stay below pi/2 rad (ZYX Euler singularity); got " +
+                   formatNumber(extreme) + " rad" + t->lineOf("amplitude"));
     }
   }
   t->finish();
@@ -99,7 +103,8 @@ void readWaypoints(TomlReader& root, core::ReferenceParams& p, bool mode_ok) {
 
 void readTrajectoryConfig(TomlReader& reader, core::ReferenceParams& out) {
   // When the mode itself is missing or misspelt, no mode section is demanded (one error, not two).
-  const bool mode_ok = reader.readEnum("mode", out.mode, Presence::kRequired, kModeNames) && reader.has("mode");
+  const bool mode_ok =
+      reader.readEnum("mode", out.mode, Presence::kRequired, kModeNames) && reader.has("mode");
   reader.readDouble("dt_s", out.dt_s, Presence::kOptional, NumberCheck::leftOpen(0.0, kMaxReferenceStep_s));
   readFilter(reader, out);
   readHold(reader, out, mode_ok);

@@ -23,15 +23,15 @@ using test::hasError;
 enum class Loader { kController, kThrusters, kTrajectory };
 
 struct BadCase {
-  const char* name;       //!< test name suffix
+  const char* name;  //!< test name suffix
   Loader loader;
-  const char* source;     //!< shipped config (relative to config/) to mutate, fixture (relative to data/config/),
-                          //!< or nullptr: the whole file is `to`
-  bool fixture;           //!< source is a fixture used as is
-  const char* from;       //!< text to replace (unused for fixtures)
+  const char* source;  //!< shipped config (relative to config/) to mutate, fixture (relative to
+                       //!< data/config/), or nullptr: the whole file is `to`
+  bool fixture;      //!< source is a fixture used as is
+  const char* from;  //!< text to replace (unused for fixtures)
   const char* to;
-  const char* key;        //!< expected ConfigError::key
-  const char* reason;     //!< expected substring of ConfigError::reason
+  const char* key;     //!< expected ConfigError::key
+  const char* reason;  //!< expected substring of ConfigError::reason
 };
 
 constexpr const char* kPaper = "controller/npsauv_paper.toml";
@@ -197,7 +197,9 @@ TEST_P(BadConfig, IsRefusedWithFileKeyAndReason) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllLoaders, BadConfig, ::testing::ValuesIn(kCases),
-                         [](const ::testing::TestParamInfo<BadCase>& p) { return std::string(p.param.name); });
+                         [](const ::testing::TestParamInfo<BadCase>& p) {
+                           return std::string(p.param.name);
+                         });
 
 TEST(BadConfigCollect, EveryErrorOfAFileIsReportedNotJustTheFirst) {
   std::string text = test::readText(configPath(kPaper));
@@ -218,9 +220,11 @@ TEST(BadConfigCollect, EveryErrorOfAFileIsReportedNotJustTheFirst) {
 }
 
 TEST(BadConfigCollect, TooManyWaypointsIsRefused) {
-  std::string text = "mode = \"waypoints\"\n[filter]\nbandwidth_rad_s = [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]\n[waypoints]\n";
+  std::string text =
+      "mode = \"waypoints\"\n[filter]\nbandwidth_rad_s = [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]\n[waypoints]\n";
   for (int i = 0; i <= core::kMaxWaypoints; ++i) {
-    text += "[[waypoints.point]]\neta = [" + std::to_string(i) + ".0, 0.0, 0.0, 0.0, 0.0, 0.0]\ndwell_s = 1.0\n";
+    text +=
+        "[[waypoints.point]]\neta = [" + std::to_string(i) + ".0, 0.0, 0.0, 0.0, 0.0, 0.0]\ndwell_s = 1.0\n";
   }
   const std::string path = test::writeTemp("too_many_waypoints.toml", text);
   const Loaded<core::ReferenceParams> l = loadTrajectory(path);
@@ -235,7 +239,8 @@ TEST(BadConfigCollect, MissingFileIsRefused) {
   const Loaded<ThrusterConfig> l = loadThrusters("/nonexistent/thrusters.toml");
   EXPECT_FALSE(l.ok());
   ASSERT_EQ(l.errors.size(), 1U);
-  EXPECT_EQ(l.errors[0].message(), "/nonexistent/thrusters.toml: cannot read file (missing or no permission)");
+  EXPECT_EQ(l.errors[0].message(),
+            "/nonexistent/thrusters.toml: cannot read file (missing or no permission)");
 }
 
 }  // namespace

@@ -16,7 +16,9 @@
 
 namespace auv::config::test {
 
-inline std::string configPath(const std::string& relative) { return std::string(AUV_CONFIG_DIR) + "/" + relative; }
+inline std::string configPath(const std::string& relative) {
+  return std::string(AUV_CONFIG_DIR) + "/" + relative;
+}
 inline std::string dataPath(const std::string& relative) {
   return std::string(AUV_TEST_DATA_DIR) + "/config/" + relative;
 }

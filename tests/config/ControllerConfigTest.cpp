@@ -99,8 +99,8 @@ TEST(ControllerConfig, OptionalKeysKeepTheirDefaultsAndIntegersAreAccepted) {
   const core::NnControllerParams& p = *l.value;
   const core::NnControllerParams d{};
   EXPECT_EQ(p.kv(5), 6.0);
-  EXPECT_EQ(p.g_gain, 5.0);  // TOML integer widened
-  EXPECT_EQ(p.seed, 9007199254740993ULL);  // 2^53 + 1: the seed is read as an integer, not via double
+  EXPECT_EQ(p.g_gain, 5.0);                 // TOML integer widened
+  EXPECT_EQ(p.seed, 9007199254740993ULL);   // 2^53 + 1: the seed is read as an integer, not via double
   EXPECT_EQ(p.input_scale, d.input_scale);  // [input_scale] omitted
   EXPECT_EQ(p.dt_s, d.dt_s);
   EXPECT_EQ(p.weight_norm_limit, d.weight_norm_limit);
@@ -108,9 +108,10 @@ TEST(ControllerConfig, OptionalKeysKeepTheirDefaultsAndIntegersAreAccepted) {
 }
 
 TEST(ControllerConfig, InertiaScaleIsReadWhenGiven) {
-  const std::string text = test::replaceOnce(kMinimal, "lambda = [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]",
-                                             "lambda = [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]\n"
-                                             "inertia_scale = [6023.3, 9639.9, 23755.3, 4181.25, 50022.3, 20874.1]");
+  const std::string text =
+      test::replaceOnce(kMinimal, "lambda = [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]",
+                        "lambda = [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]\n"
+                        "inertia_scale = [6023.3, 9639.9, 23755.3, 4181.25, 50022.3, 20874.1]");
   const Loaded<core::NnControllerParams> l = loadController(test::writeTemp("inertia_controller.toml", text));
   ASSERT_TRUE(l.ok()) << describe(l.errors);
   EXPECT_EQ(l.value->inertia_scale(core::kX), 6023.3);

@@ -46,16 +46,17 @@ TEST(ThrusterConfig, BlueRovHeavyReproducesTheReferenceEffectivenessMatrix) {
   // reference/npsauv.md §9.2 (von Benzon et al. 2022 via ViktorNfa/bluerov2_dynamics), rows X Y Z K M N.
   const double h = std::sqrt(0.5);
   Eigen::Matrix<double, 6, 8> expected;
-  expected << h, h, -h, -h, 0, 0, 0, 0,                          //
-      -h, h, -h, h, 0, 0, 0, 0,                                  //
-      0, 0, 0, 0, -1, -1, -1, -1,                                //
+  expected << h, h, -h, -h, 0, 0, 0, 0,                                //
+      -h, h, -h, h, 0, 0, 0, 0,                                        //
+      0, 0, 0, 0, -1, -1, -1, -1,                                      //
       0.0601, -0.0601, 0.0601, -0.0601, -0.218, 0.218, -0.218, 0.218,  //
       0.0601, 0.0601, -0.0601, -0.0601, 0.12, 0.12, -0.12, -0.12,      //
       -0.1888, 0.1888, 0.1888, -0.1888, 0, 0, 0, 0;
   const core::EffectivenessMatrix b = core::buildEffectiveness(cfg.layout);
   for (int r = 0; r < 6; ++r) {
     for (int c = 0; c < 8; ++c) {
-      EXPECT_NEAR(b(r, c), expected(r, c), 1e-4) << "row " << r << " thruster T" << c + 1;  // 4 printed digits
+      EXPECT_NEAR(b(r, c), expected(r, c), 1e-4)
+          << "row " << r << " thruster T" << c + 1;  // 4 printed digits
     }
   }
   for (int i = 0; i < 8; ++i) {
@@ -76,7 +77,8 @@ TEST(ThrusterConfig, NpsLayoutIsRankSixWithAllThrustersAndAfterAnySingleFailure)
   EXPECT_EQ(core::effectivenessRank(b, all), 6);
   for (int failed = 0; failed < 8; ++failed) {
     const core::ThrusterMask mask = all & ~(1U << static_cast<unsigned>(failed));
-    EXPECT_EQ(core::effectivenessRank(b, mask), 6) << "without " << cfg.names[static_cast<std::size_t>(failed)];
+    EXPECT_EQ(core::effectivenessRank(b, mask), 6)
+        << "without " << cfg.names[static_cast<std::size_t>(failed)];
     // Not just numerically: the weakest direction keeps a usable share (the weakest single-failure case,
     // a lost lateral thruster, leaves yaw on the 0.40 m surge-pair arm: ratio ≈ 0.09).
     EXPECT_GT(conditionRatio(b, mask), 0.05) << "without " << cfg.names[static_cast<std::size_t>(failed)];
@@ -92,7 +94,7 @@ TEST(ThrusterConfig, NpsLimitsCoverThePaperTrajectoryDemandTheyWereSizedFor) {
   const double peak = (std::sqrt(2.0) - 1.0) * std::exp(-(2.0 - std::sqrt(2.0)));  // 0.2306
   core::Vector6 mass_diag;
   mass_diag << 6023.30, 9639.90, 23755.3, 4181.25, 50022.3, 20874.1;  // [kg, kg m²]
-  const double zg_w = 0.061 * 53400.0;  // [N m/rad]
+  const double zg_w = 0.061 * 53400.0;                                // [N m/rad]
   core::Vector6 demand;
   for (int i = 0; i < core::kDof; ++i) {
     const double w = ref.filter.bandwidth_rad_s(i);
@@ -109,7 +111,8 @@ TEST(ThrusterConfig, NpsLimitsCoverThePaperTrajectoryDemandTheyWereSizedFor) {
     const double worst = pinv.row(i).cwiseAbs().dot(demand.transpose());  // every DOF at its peak at once
     EXPECT_LE(worst, t.max_reverse_thrust_n) << cfg.names[static_cast<std::size_t>(i)];
     EXPECT_LE(worst, t.max_forward_thrust_n) << cfg.names[static_cast<std::size_t>(i)];
-    EXPECT_GT(worst, 0.95 * t.max_reverse_thrust_n) << "sized tightly: " << cfg.names[static_cast<std::size_t>(i)];
+    EXPECT_GT(worst, 0.95 * t.max_reverse_thrust_n)
+        << "sized tightly: " << cfg.names[static_cast<std::size_t>(i)];
     EXPECT_NEAR(t.max_reverse_thrust_n / t.max_forward_thrust_n, 0.8, 1e-12);
     // Rate limit = full range in 0.2 s.
     EXPECT_NEAR(t.rate_limit_n_per_s * 0.2, t.max_forward_thrust_n + t.max_reverse_thrust_n, 1e-9);
@@ -131,8 +134,9 @@ TEST(ThrusterConfig, AllocationSettingsAndNamesAreRead) {
 TEST(ThrusterConfig, DirectionSignAndOptionalAllocationTable) {
   std::string text = test::readText(configPath("vehicles/bluerov2_heavy_thrusters.toml"));
   // Wu-2018 wiring of the same frame: T6 reversed (reference §9.3). And no [allocation] table at all.
-  text = test::replaceOnce(text, "name = \"T6\"\nposition_m = [0.12, -0.218, 0.0]\ndirection = [0.0, 0.0, -1.0]\n"
-                                 "direction_sign = 1",
+  text = test::replaceOnce(text,
+                           "name = \"T6\"\nposition_m = [0.12, -0.218, 0.0]\ndirection = [0.0, 0.0, -1.0]\n"
+                           "direction_sign = 1",
                            "name = \"T6\"\nposition_m = [0.12, -0.218, 0.0]\ndirection = [0.0, 0.0, -1.0]\n"
                            "direction_sign = -1");
   const std::size_t a = text.find("[allocation]");

@@ -97,7 +97,8 @@ str = 3
   EXPECT_FALSE(r.readBool("flag", flag, Presence::kRequired));
   EXPECT_FALSE(r.readString("str", str, Presence::kRequired));
   r.finish();
-  EXPECT_TRUE(hasError(d.errors, kFile, "num", "expected a number, got a string (line 2)")) << describe(d.errors);
+  EXPECT_TRUE(hasError(d.errors, kFile, "num", "expected a number, got a string (line 2)"))
+      << describe(d.errors);
   EXPECT_TRUE(hasError(d.errors, kFile, "int", "expected an integer, got a floating-point number"));
   EXPECT_TRUE(hasError(d.errors, kFile, "flag", "expected a boolean"));
   EXPECT_TRUE(hasError(d.errors, kFile, "str", "expected a string, got an integer"));
@@ -187,7 +188,8 @@ TEST(TomlReader, UnknownEnumValueListsTheAcceptedSpellings) {
   EXPECT_FALSE(r.readEnum("c", c, Presence::kRequired, kColours));
   r.finish();
   ASSERT_EQ(d.errors.size(), 1U);
-  EXPECT_EQ(d.errors[0].message(), "mem.toml: c: unknown value \"blue\" (expected one of \"red\", \"green\") (line 1)");
+  EXPECT_EQ(d.errors[0].message(),
+            "mem.toml: c: unknown value \"blue\" (expected one of \"red\", \"green\") (line 1)");
 }
 
 TEST(TomlReader, UnknownKeysAreErrorsWithFullDottedKeys) {
@@ -217,7 +219,8 @@ y = 2.0
     it.finish();
   }
   r.finish();
-  EXPECT_TRUE(hasError(d.errors, kFile, "typo", "unknown key (expected one of: known, section, item) (line 3)"))
+  EXPECT_TRUE(
+      hasError(d.errors, kFile, "typo", "unknown key (expected one of: known, section, item) (line 3)"))
       << describe(d.errors);
   EXPECT_TRUE(hasError(d.errors, kFile, "section.innr", "unknown key (expected one of: inner)"));
   EXPECT_TRUE(hasError(d.errors, kFile, "item[1].y", "unknown key"));

@@ -73,8 +73,9 @@ TEST(TrajectoryConfig, OtherModesSectionsAreOptionalButValidated) {
   const std::string base =
       "mode = \"hold\"\n[filter]\nbandwidth_rad_s = [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]\n[hold]\n"
       "eta = [1.0, 2.0, 3.0, 0.0, 0.1, 0.2]\n";
-  const std::string ok_text = base + "[square_wave]\namplitude = [1.0, 1.0, 1.0, 0.0, 0.0, 0.0]\n"
-                                     "period_s = [10.0, 10.0, 10.0, 10.0, 10.0, 10.0]\n";
+  const std::string ok_text = base +
+                              "[square_wave]\namplitude = [1.0, 1.0, 1.0, 0.0, 0.0, 0.0]\n"
+                              "period_s = [10.0, 10.0, 10.0, 10.0, 10.0, 10.0]\n";
   const Loaded<core::ReferenceParams> ok = loadTrajectory(test::writeTemp("hold_with_square.toml", ok_text));
   ASSERT_TRUE(ok.ok()) << describe(ok.errors);
   EXPECT_EQ(ok.value->hold_eta(core::kZ), 3.0);
@@ -83,23 +84,24 @@ TEST(TrajectoryConfig, OtherModesSectionsAreOptionalButValidated) {
   const std::string bad_path = test::writeTemp("hold_with_bad_square.toml", base + "[square_wave]\n");
   const Loaded<core::ReferenceParams> bad = loadTrajectory(bad_path);
   EXPECT_FALSE(bad.value.has_value());
-  EXPECT_TRUE(hasError(bad.errors, bad_path, "square_wave.amplitude", "missing required key")) << describe(bad.errors);
+  EXPECT_TRUE(hasError(bad.errors, bad_path, "square_wave.amplitude", "missing required key"))
+      << describe(bad.errors);
   EXPECT_TRUE(hasError(bad.errors, bad_path, "square_wave.period_s", "missing required key"));
 }
 
 TEST(TrajectoryConfig, MisspeltModeDoesNotAlsoDemandAModeSection) {
-  const std::string path =
-      test::writeTemp("bad_mode.toml", "mode = \"hover\"\n[filter]\nbandwidth_rad_s = [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]\n");
+  const std::string path = test::writeTemp(
+      "bad_mode.toml", "mode = \"hover\"\n[filter]\nbandwidth_rad_s = [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]\n");
   const Loaded<core::ReferenceParams> l = loadTrajectory(path);
   ASSERT_EQ(l.errors.size(), 1U) << describe(l.errors);
   EXPECT_TRUE(hasError(l.errors, path, "mode", "unknown value \"hover\""));
 }
 
 TEST(TrajectoryConfig, HoldPitchAtNinetyDegreesIsRefused) {
-  const std::string path = test::writeTemp(
-      "hold_pitch.toml",
-      "mode = \"hold\"\n[filter]\nbandwidth_rad_s = [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]\n[hold]\n"
-      "eta = [0.0, 0.0, 0.0, 0.0, 1.5707963267948966, 0.0]\n");
+  const std::string path =
+      test::writeTemp("hold_pitch.toml",
+                      "mode = \"hold\"\n[filter]\nbandwidth_rad_s = [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]\n[hold]\n"
+                      "eta = [0.0, 0.0, 0.0, 0.0, 1.5707963267948966, 0.0]\n");
   const Loaded<core::ReferenceParams> l = loadTrajectory(path);
   EXPECT_FALSE(l.value.has_value());
   EXPECT_TRUE(hasError(l.errors, path, "hold.eta", "pitch (element 4) must stay inside (-pi/2, pi/2)"))
