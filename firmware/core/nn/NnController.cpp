@@ -75,7 +75,8 @@ const NnControllerParams& NnController::params() const { return params_; }
 bool NnController::paramsValid(const NnControllerParams& p) {
   const bool mode_ok = p.mode == ControllerMode::kNn || p.mode == ControllerMode::kPd;
   const bool vectors_ok = p.kv.allFinite() && (p.kv.array() >= 0.0).all() && p.lambda.allFinite() &&
-                          (p.lambda.array() >= 0.0).all() && p.input_scale.allFinite();
+                          (p.lambda.array() >= 0.0).all() && p.input_scale.allFinite() &&
+                          p.inertia_scale.allFinite() && (p.inertia_scale.array() > 0.0).all();
   const bool scalars_ok = nonNegativeFinite(p.f_gain) && nonNegativeFinite(p.g_gain) &&
                           nonNegativeFinite(p.kappa) && nonNegativeFinite(p.kz) && nonNegativeFinite(p.z_bound) &&
                           nonNegativeFinite(p.init_v_range) && nonNegativeFinite(p.init_w_range) &&
@@ -117,7 +118,7 @@ ControllerOutput NnController::step(const ReferenceSample& ref, const Measuremen
   out.filtered_error = r;
 
   if (params_.mode == ControllerMode::kPd) {
-    out.tau_earth = params_.kv.cwiseProduct(r);
+    out.tau_earth = params_.inertia_scale.cwiseProduct(params_.kv.cwiseProduct(r));
     out.tau_body.noalias() = j.transpose() * out.tau_earth;
     if (!out.tau_body.allFinite() || !out.tau_earth.allFinite()) {
       return fault_output(kFaultNonFiniteOutput);
@@ -151,9 +152,9 @@ ControllerOutput NnController::step(const ReferenceSample& ref, const Measuremen
 
   const Scalar z_norm = std::sqrt(w_sq_norm_ + v_sq_norm_);  // ‖Ẑ‖_F of the previous weights
   const Scalar robust_gain = params_.kz * (z_norm + params_.z_bound);
-  out.tau_earth = f_hat + params_.kv.cwiseProduct(r) + robust_gain * r;
+  out.tau_earth = params_.inertia_scale.cwiseProduct(f_hat + params_.kv.cwiseProduct(r) + robust_gain * r);
   out.tau_body.noalias() = j.transpose() * out.tau_earth;
-  out.nn_output = f_hat;
+  out.nn_output = params_.inertia_scale.cwiseProduct(f_hat);
   if (!out.tau_body.allFinite() || !out.tau_earth.allFinite()) {
     return fault_output(kFaultNonFiniteOutput);  // weights not updated
   }

@@ -85,6 +85,17 @@ struct NnControllerParams {
   /// ‖Ẑ‖_F projection radius; 0 = off (default: the e-modification already bounds the weights, paper §4).
   Scalar weight_norm_limit = 0.0;
   Scalar dt_s = 0.001;                       //!< forward-Euler step of the tuning laws [s] (1 kHz loop)
+  /// Per-DOF inertia scale S [kg, kg, kg, kg m², kg m², kg m²]: τ_η = S·(f̂ + Kv r + Kz(‖Ẑ‖_F + Z_B) r).
+  /// Default 1 = the paper's equations literally. Why it exists: the paper's gains (Kv = 220, F = 545,
+  /// G = 73) are not dimensionless, and on the dimensional NPS AUV II (M_11 ≈ 6023 kg) they give a PD loop
+  /// with a 27 s time constant and an adaptation loop that needs output weights of O(10³) — where the V̂ law,
+  /// whose gain grows with ‖Ŵ‖², goes unstable (measured: auv_offline, see config/scenarios/README.md).
+  /// With S = diag(M_ii) the controller acts on the mass-normalised plant S⁻¹M ≈ I, the regime of Lewis's
+  /// unit-inertia robot examples that the paper's numbers fit: Kv is then a rate [1/s] and the NN learns
+  /// S⁻¹f, an acceleration of O(0.1–1). The tuning laws are unchanged (they act on r); the closed-loop
+  /// analysis of paper §4 holds for the normalised plant when S is a scalar multiple of I and, to first
+  /// order in the off-diagonal inertia, for diagonal S. Every entry must be > 0.
+  Vector6 inertia_scale = Vector6::Ones();
 };
 
 }  // namespace auv::core
