@@ -1,0 +1,37 @@
+// CtControlLaw.cpp — see CtControlLaw.hpp.
+#include "sim_host/offline/CtControlLaw.hpp"
+
+#include <Eigen/LU>
+
+#include "core/Kinematics.hpp"
+
+namespace auv::sim {
+
+bool CtControlLaw::init(const core::CoreParams& params, const core::Vector6& initial_eta) {
+  reference_.init(params.reference, initial_eta);
+  ct_.setLambda(params.controller.lambda);
+  out_ = core::CoreOutput{};
+  return allocator_.init(params.thrusters, params.allocation);
+}
+
+const core::CoreOutput& CtControlLaw::step(const core::Measurement& measurement, std::uint64_t tick) {
+  out_.tick = tick;
+  out_.reference = reference_.step();
+  core::ControllerOutput& c = out_.control;
+  c = core::ControllerOutput{};
+  c.tau_body = ct_.wrench(out_.reference, measurement, *current_);
+  c.error = out_.reference.eta_d - measurement.eta;
+  c.error[core::kRoll] = core::wrapAngle(c.error[core::kRoll]);
+  c.error[core::kYaw] = core::wrapAngle(c.error[core::kYaw]);
+  if (!c.tau_body.allFinite()) {
+    c.tau_body.setZero();
+    c.faults |= core::kFaultNonFiniteOutput;
+  }
+  c.tau_earth = core::jacobian(measurement.eta).transpose().partialPivLu().solve(c.tau_body);
+  out_.allocation = allocator_.allocate(c.tau_body);
+  out_.faults = c.faults | out_.allocation.faults;
+  out_.safe_state = (c.faults & core::kFaultNonFiniteOutput) != 0U;
+  return out_;
+}
+
+}  // namespace auv::sim

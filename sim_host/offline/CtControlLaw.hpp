@@ -1,0 +1,29 @@
+// CtControlLaw.hpp — the computed-torque baseline behind the firmware's ControlLaw interface: the same
+// reference generator and the same thruster allocation as the core, with ComputedTorque in place of the NN
+// controller. Simulator only (it reads the true current and the exact model).
+#pragma once
+
+#include "app/ControlLaw.hpp"
+#include "core/allocation/ControlAllocator.hpp"
+#include "core/reference/ReferenceGenerator.hpp"
+#include "sim_host/offline/ComputedTorque.hpp"
+
+namespace auv::sim {
+
+class CtControlLaw final : public app::ControlLaw {
+ public:
+  /// `current` is the simulator's current sample (updated by SimNode::publish); both must outlive this.
+  CtControlLaw(const PlantModel& model, const CurrentSample& current) : ct_(model, core::Vector6::Zero()), current_(&current) {}
+
+  [[nodiscard]] bool init(const core::CoreParams& params, const core::Vector6& initial_eta);
+  [[nodiscard]] const core::CoreOutput& step(const core::Measurement& measurement, std::uint64_t tick) override;
+
+ private:
+  ComputedTorque ct_;
+  const CurrentSample* current_;
+  core::ReferenceGenerator reference_{};
+  core::ControlAllocator allocator_{};
+  core::CoreOutput out_{};
+};
+
+}  // namespace auv::sim

@@ -1,0 +1,46 @@
+// PlantModel.hpp — the one shape the closed loop needs from a 6-DOF vehicle model driven by a body wrench:
+// ν̇ = f(η, ν, τ, current), affine in τ with slope M⁻¹, and η̇ = J(η)ν. Adapters for the NPS AUV II (paper
+// vehicle, wrench form) and the BlueROV2 Heavy live behind it, so the loop, the computed-torque law and
+// the metrics are written once.
+#pragma once
+
+#include <memory>
+
+#include "core/Types.hpp"
+#include "sim_host/plant/NpsAuvTypes.hpp"
+
+namespace auv::sim {
+
+using core::Matrix6;
+using core::Vector3;
+using core::Vector6;
+
+enum class VehicleKind : std::uint8_t { kNpsAuv, kBlueRov2Heavy };
+
+/// Ocean current as the plant sees it at one instant (both forms, from sim_host/env/OceanCurrent).
+struct CurrentSample {
+  Vector3 ned_m_s = Vector3::Zero();  //!< [m/s] NED
+  NpsCurrent mss{};                   //!< the same current in npsauv.m's (Vc, βVc, w_c) form
+};
+
+class PlantModel {
+ public:
+  PlantModel() = default;
+  PlantModel(const PlantModel&) = delete;
+  PlantModel& operator=(const PlantModel&) = delete;
+  virtual ~PlantModel() = default;
+
+  [[nodiscard]] virtual const Matrix6& massMatrix() const = 0;
+  /// ν̇ [m/s², rad/s²] for pose η, absolute body velocity ν, body wrench τ at CO [N, N m]. O(1).
+  [[nodiscard]] virtual Vector6 nuDot(const Vector6& eta, const Vector6& nu, const Vector6& tau,
+                                      const CurrentSample& current) const = 0;
+  /// η̇ = J(η)ν. O(1).
+  [[nodiscard]] virtual Vector6 etaDot(const Vector6& eta, const Vector6& nu) const = 0;
+};
+
+/// NPS AUV II wrench form (reference/npsauv.md §7). `corrected` selects the variant.
+[[nodiscard]] std::unique_ptr<PlantModel> makeNpsAuvPlant(NpsVariant variant);
+/// BlueROV2 Heavy with von Benzon et al. 2022 parameters.
+[[nodiscard]] std::unique_ptr<PlantModel> makeBlueRov2HeavyPlant();
+
+}  // namespace auv::sim

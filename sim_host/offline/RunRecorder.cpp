@@ -1,0 +1,139 @@
+// RunRecorder.cpp — see RunRecorder.hpp.
+#include "sim_host/offline/RunRecorder.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+#include "core/Kinematics.hpp"
+
+namespace auv::sim {
+
+namespace {
+constexpr std::array<const char*, 6> kDof{"x", "y", "z", "phi", "theta", "psi"};
+constexpr std::array<const char*, 6> kNu{"u", "v", "w", "p", "q", "r"};
+}  // namespace
+
+RunRecorder::RunRecorder(const std::string& csv_path, int thruster_count, double dt_s, double transient_s,
+                         double duration_s, double csv_period_s)
+    : csv_path_(csv_path),
+      n_(thruster_count),
+      dt_s_(dt_s),
+      transient_s_(transient_s),
+      split_s_(0.5 * (transient_s + duration_s)),
+      csv_every_(std::max<std::uint64_t>(1U, static_cast<std::uint64_t>(std::llround(csv_period_s / dt_s)))) {
+  if (!csv_path_.empty()) {
+    file_ = std::fopen(csv_path_.c_str(), "w");
+    if (file_ != nullptr) {
+      writeHeader();
+    }
+  }
+}
+
+RunRecorder::~RunRecorder() {
+  if (file_ != nullptr) {
+    static_cast<void>(std::fclose(file_));
+  }
+}
+
+void RunRecorder::put(double v) {
+  if (len_ != 0U) {
+    line_[len_++] = ',';
+  }
+  const std::to_chars_result r = std::to_chars(line_ + len_, line_ + sizeof(line_) - 2, v);
+  len_ = static_cast<std::size_t>(r.ptr - line_);
+}
+
+void RunRecorder::put(std::uint64_t v) {
+  if (len_ != 0U) {
+    line_[len_++] = ',';
+  }
+  const std::to_chars_result r = std::to_chars(line_ + len_, line_ + sizeof(line_) - 2, v);
+  len_ = static_cast<std::size_t>(r.ptr - line_);
+}
+
+void RunRecorder::writeHeader() {
+  std::string h = "tick,t_s";
+  for (const char* d : kDof) h += std::string(",eta_d_") + d;
+  for (const char* d : kDof) h += std::string(",eta_") + d;
+  for (const char* d : kNu) h += std::string(",nu_") + d;
+  for (const char* d : kDof) h += std::string(",e_") + d;
+  for (int i = 0; i < 6; ++i) h += ",tau_" + std::to_string(i);
+  for (int i = 0; i < 6; ++i) h += ",tau_ach_" + std::to_string(i);
+  for (int i = 0; i < n_; ++i) h += ",thrust_" + std::to_string(i);
+  for (int i = 0; i < n_; ++i) h += ",cmd_" + std::to_string(i);
+  h += ",w_norm,v_norm,saturated,faults\n";
+  static_cast<void>(std::fputs(h.c_str(), file_));
+}
+
+void RunRecorder::writeRow(std::uint64_t tick, const core::CoreOutput& ctrl, const core::Vector6& eta,
+                           const core::Vector6& nu, const core::Vector6& err, const core::ThrusterVector& thrust_n) {
+  len_ = 0U;
+  put(tick);
+  put(static_cast<double>(tick) * dt_s_);
+  for (int i = 0; i < 6; ++i) put(ctrl.reference.eta_d[i]);
+  for (int i = 0; i < 6; ++i) put(eta[i]);
+  for (int i = 0; i < 6; ++i) put(nu[i]);
+  for (int i = 0; i < 6; ++i) put(err[i]);
+  for (int i = 0; i < 6; ++i) put(ctrl.control.tau_body[i]);
+  for (int i = 0; i < 6; ++i) put(ctrl.allocation.achieved[i]);
+  for (int i = 0; i < n_; ++i) put(thrust_n[i]);
+  for (int i = 0; i < n_; ++i) put(ctrl.allocation.command[i]);
+  put(ctrl.control.w_norm);
+  put(ctrl.control.v_norm);
+  put(static_cast<std::uint64_t>(ctrl.allocation.saturated ? 1U : 0U));
+  put(static_cast<std::uint64_t>(ctrl.faults));
+  line_[len_++] = '\n';
+  static_cast<void>(std::fwrite(line_, 1, len_, file_));
+}
+
+void RunRecorder::add(std::uint64_t tick, const core::CoreOutput& ctrl, const core::Vector6& eta,
+                      const core::Vector6& nu, const core::ThrusterVector& thrust_n) {
+  core::Vector6 err = ctrl.reference.eta_d - eta;
+  err[core::kRoll] = core::wrapAngle(err[core::kRoll]);
+  err[core::kYaw] = core::wrapAngle(err[core::kYaw]);
+  if (file_ != nullptr && tick % csv_every_ == 0U) {
+    writeRow(tick, ctrl, eta, nu, err, thrust_n);
+  }
+  m_.fault_ticks += ctrl.safe_state ? 1U : 0U;
+  const double t = static_cast<double>(tick) * dt_s_;
+  if (t < transient_s_) {
+    return;
+  }
+  ++m_.samples;
+  const bool first_half = t < split_s_;
+  (first_half ? first_ : second_) += 1U;
+  for (int i = 0; i < 6; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    const double e2 = err[i] * err[i];
+    sum_sq_[k] += e2;
+    (first_half ? sum_sq_first_ : sum_sq_second_)[k] += e2;
+    m_.max_abs[k] = std::max(m_.max_abs[k], std::abs(err[i]));
+    m_.max_abs_tau = std::max(m_.max_abs_tau, std::abs(ctrl.control.tau_body[i]));
+  }
+  effort_sum_sq_ += thrust_n.head(n_).squaredNorm();
+  saturated_ += ctrl.allocation.saturated ? 1U : 0U;
+  const double z = std::hypot(ctrl.control.w_norm, ctrl.control.v_norm);
+  double& zmax = first_half ? m_.z_norm_max_first : m_.z_norm_max_second;
+  zmax = std::max(zmax, z);
+  m_.w_norm_end = ctrl.control.w_norm;
+  m_.v_norm_end = ctrl.control.v_norm;
+}
+
+RunMetrics RunRecorder::finish() {
+  if (file_ != nullptr) {
+    static_cast<void>(std::fclose(file_));
+    file_ = nullptr;
+  }
+  const auto mean = [](double s, std::uint64_t n) { return n == 0U ? 0.0 : s / static_cast<double>(n); };
+  for (std::size_t k = 0; k < 6; ++k) {
+    m_.rms[k] = std::sqrt(mean(sum_sq_[k], m_.samples));
+    m_.rms_first[k] = std::sqrt(mean(sum_sq_first_[k], first_));
+    m_.rms_second[k] = std::sqrt(mean(sum_sq_second_[k], second_));
+  }
+  m_.effort_rms_n = std::sqrt(mean(effort_sum_sq_, m_.samples));
+  m_.saturation_fraction = mean(static_cast<double>(saturated_), m_.samples);
+  return m_;
+}
+
+}  // namespace auv::sim

@@ -1,0 +1,199 @@
+// Scenario.cpp — see Scenario.hpp.
+#include "sim_host/offline/Scenario.hpp"
+
+#include <array>
+#include <filesystem>
+
+#include "config/ControllerConfig.hpp"
+#include "config/TomlFile.hpp"
+#include "config/TomlReader.hpp"
+#include "config/TrajectoryConfig.hpp"
+
+namespace auv::sim {
+
+const char* controllerName(ControllerKind kind) {
+  switch (kind) {
+    case ControllerKind::kNn:
+      return "nn";
+    case ControllerKind::kPd:
+      return "pd";
+    case ControllerKind::kCt:
+      return "ct";
+  }
+  return "?";
+}
+
+namespace {
+
+using config::NumberCheck;
+using config::Presence;
+using config::TomlReader;
+
+constexpr std::array<config::EnumName<VehicleKind>, 2> kVehicles{
+    {{"npsauv", VehicleKind::kNpsAuv}, {"bluerov2_heavy", VehicleKind::kBlueRov2Heavy}}};
+constexpr std::array<config::EnumName<NpsVariant>, 2> kVariants{
+    {{"mss", NpsVariant::kMss}, {"corrected", NpsVariant::kCorrected}}};
+constexpr std::array<config::EnumName<ThrusterDynamics>, 3> kDynamics{{{"static", ThrusterDynamics::kStatic},
+                                                                      {"first_order", ThrusterDynamics::kFirstOrder},
+                                                                      {"third_order", ThrusterDynamics::kThirdOrderVonBenzon}}};
+constexpr std::array<config::EnumName<CurrentMode>, 2> kCurrentModes{
+    {{"constant", CurrentMode::kConstant}, {"gauss_markov", CurrentMode::kGaussMarkov}}};
+constexpr std::array<config::EnumName<ControllerKind>, 3> kControllers{
+    {{"nn", ControllerKind::kNn}, {"pd", ControllerKind::kPd}, {"ct", ControllerKind::kCt}}};
+
+std::string resolve(const std::string& scenario_file, const std::string& relative) {
+  const std::filesystem::path p(relative);
+  if (p.is_absolute()) {
+    return relative;
+  }
+  return (std::filesystem::path(scenario_file).parent_path() / p).lexically_normal().string();
+}
+
+/// Merge a sub-file's errors; they already name their own file.
+template <class T>
+bool take(config::Loaded<T>&& loaded, T& out, std::vector<config::ConfigError>& errors) {
+  for (config::ConfigError& e : loaded.errors) {
+    errors.push_back(std::move(e));
+  }
+  if (loaded.ok()) {
+    out = std::move(*loaded.value);
+    return true;
+  }
+  return false;
+}
+
+void readScenarioTable(TomlReader& s, Scenario& out) {
+  s.readString("name", out.name, Presence::kRequired);
+  s.readString("description", out.description, Presence::kOptional, true);
+  s.readEnum("vehicle", out.vehicle, Presence::kRequired, kVehicles);
+  s.readDouble("duration_s", out.duration_s, Presence::kRequired, NumberCheck::leftOpen(0.0, 86400.0));
+  s.readDouble("transient_s", out.transient_s, Presence::kOptional, NumberCheck::nonNegative());
+  if (out.transient_s >= out.duration_s && out.duration_s > 0.0) {
+    s.error("transient_s", "must be shorter than duration_s");
+  }
+  s.readString("controller", out.controller_file, Presence::kRequired);
+  s.readString("thrusters", out.thrusters_file, Presence::kRequired);
+  s.readString("trajectory", out.trajectory_file, Presence::kRequired);
+
+  s.ignore("controllers");  // an array of strings: read by loadScenario below
+  s.finish();
+}
+
+}  // namespace
+
+config::Loaded<Scenario> loadScenario(const std::string& path) {
+  std::vector<config::ConfigError> errors;
+  Scenario sc;
+  sc.file = path;
+  const std::optional<toml::table> doc = config::parseTomlFile(path, errors);
+  if (!doc) {
+    return config::Loaded<Scenario>::failure(std::move(errors));
+  }
+  TomlReader root(*doc, path, "", errors);
+
+  if (std::optional<TomlReader> s = root.table("scenario", Presence::kRequired)) {
+    readScenarioTable(*s, sc);
+    // controllers = ["nn", "pd", "ct"]
+    sc.controllers.clear();
+    if (const toml::array* arr = (*doc)["scenario"]["controllers"].as_array()) {
+      if (arr->empty() || arr->size() > kControllers.size()) {
+        errors.push_back({path, "scenario.controllers", "must list 1 to 3 of \"nn\", \"pd\", \"ct\""});
+      }
+      for (std::size_t i = 0; i < arr->size(); ++i) {
+        const std::optional<std::string_view> v = (*arr)[i].value<std::string_view>();
+        bool found = false;
+        for (const config::EnumName<ControllerKind>& n : kControllers) {
+          if (v && *v == n.name) {
+            sc.controllers.push_back(n.value);
+            found = true;
+          }
+        }
+        if (!found) {
+          errors.push_back({path, "scenario.controllers[" + std::to_string(i) + "]",
+                            "unknown controller (expected one of \"nn\", \"pd\", \"ct\")"});
+        }
+      }
+    } else if ((*doc)["scenario"]["controllers"]) {
+      errors.push_back({path, "scenario.controllers", "must be an array of strings"});
+    } else {
+      sc.controllers = {ControllerKind::kNn, ControllerKind::kPd, ControllerKind::kCt};
+    }
+  }
+
+  if (std::optional<TomlReader> p = root.table("plant", Presence::kOptional)) {
+    p->readEnum("variant", sc.variant, Presence::kOptional, kVariants);
+    p->readInt("substeps", sc.plant_substeps, Presence::kOptional, 1, 100);
+    p->readVector("initial_eta", sc.initial_eta, Presence::kOptional);
+    p->readVector("initial_nu", sc.initial_nu, Presence::kOptional);
+    p->finish();
+  }
+  if (std::optional<TomlReader> t = root.table("thruster_model", Presence::kOptional)) {
+    t->readEnum("dynamics", sc.thruster_dynamics, Presence::kOptional, kDynamics);
+    t->readDouble("time_constant_s", sc.thruster_time_constant_s, Presence::kOptional, NumberCheck::nonNegative());
+    t->readDouble("command_timeout_s", sc.command_timeout_s, Presence::kOptional, NumberCheck::nonNegative());
+    t->finish();
+  }
+  if (std::optional<TomlReader> c = root.table("current", Presence::kOptional)) {
+    sc.current_enabled = true;
+    OceanCurrentParams& cp = sc.current;
+    c->readEnum("mode", cp.mode, Presence::kRequired, kCurrentModes);
+    c->readDouble("speed_m_s", cp.speed_m_s, Presence::kRequired, NumberCheck::closed(0.0, 5.0));
+    c->readDouble("direction_rad", cp.direction_rad, Presence::kRequired);
+    c->readDouble("vertical_m_s", cp.vertical_m_s, Presence::kOptional, NumberCheck::closed(-1.0, 1.0));
+    c->readDouble("speed_time_constant_s", cp.speed_time_constant_s, Presence::kOptional, NumberCheck::positive());
+    c->readDouble("speed_sigma_m_s", cp.speed_sigma_m_s, Presence::kOptional, NumberCheck::nonNegative());
+    c->readDouble("speed_min_m_s", cp.speed_min_m_s, Presence::kOptional, NumberCheck::nonNegative());
+    c->readDouble("speed_max_m_s", cp.speed_max_m_s, Presence::kOptional, NumberCheck::nonNegative());
+    c->readDouble("direction_time_constant_s", cp.direction_time_constant_s, Presence::kOptional,
+                  NumberCheck::positive());
+    c->readDouble("direction_sigma_rad", cp.direction_sigma_rad, Presence::kOptional, NumberCheck::nonNegative());
+    c->readDouble("direction_max_deviation_rad", cp.direction_max_deviation_rad, Presence::kOptional,
+                  NumberCheck::nonNegative());
+    std::int64_t seed = 1;
+    c->readInt("seed", seed, Presence::kOptional, 0, INT64_MAX);
+    cp.seed = static_cast<std::uint64_t>(seed);
+    if (cp.speed_min_m_s > cp.speed_max_m_s) {
+      c->error("speed_min_m_s", "must not exceed speed_max_m_s");
+    }
+    c->finish();
+  }
+  if (std::optional<TomlReader> n = root.table("noise", Presence::kOptional)) {
+    n->readVector("eta_sigma", sc.noise.eta_sigma, Presence::kOptional, NumberCheck::nonNegative());
+    n->readVector("eta_bias", sc.noise.eta_bias, Presence::kOptional);
+    n->readVector("nu_sigma", sc.noise.nu_sigma, Presence::kOptional, NumberCheck::nonNegative());
+    n->readVector("nu_bias", sc.noise.nu_bias, Presence::kOptional);
+    std::int64_t seed = 1;
+    n->readInt("seed", seed, Presence::kOptional, 0, INT64_MAX);
+    sc.noise.seed = static_cast<std::uint64_t>(seed);
+    n->finish();
+  }
+  if (std::optional<TomlReader> o = root.table("output", Presence::kOptional)) {
+    o->readDouble("csv_period_s", sc.csv_period_s, Presence::kOptional, NumberCheck::closed(0.001, 10.0));
+    o->readDouble("nav_timeout_s", sc.nav_timeout_s, Presence::kOptional, NumberCheck::closed(0.001, 10.0));
+    o->finish();
+  }
+  root.finish();
+
+  if (!sc.controller_file.empty()) {
+    take(config::loadController(resolve(path, sc.controller_file)), sc.core.controller, errors);
+  }
+  if (!sc.trajectory_file.empty()) {
+    take(config::loadTrajectory(resolve(path, sc.trajectory_file)), sc.core.reference, errors);
+  }
+  if (!sc.thrusters_file.empty()) {
+    config::ThrusterConfig tc;
+    if (take(config::loadThrusters(resolve(path, sc.thrusters_file)), tc, errors)) {
+      sc.core.thrusters = tc.layout;
+      sc.core.allocation = tc.allocation;
+    }
+  }
+  if (errors.empty()) {
+    const double dt = sc.core.controller.dt_s;
+    if (sc.core.reference.dt_s != dt || sc.core.allocation.dt_s != dt) {
+      errors.push_back({path, "scenario", "controller, trajectory and allocation dt_s must be equal (one base tick)"});
+    }
+  }
+  return config::Loaded<Scenario>::fromParts(std::move(sc), std::move(errors));
+}
+
+}  // namespace auv::sim

@@ -1,0 +1,71 @@
+// auv_offline.cpp — the offline closed loop (SPEC §3): runs a scenario's controllers (nn, pd, ct) on the
+// plant, faster than real time, through the CAN codec; writes <out>/<controller>.csv and <out>/metrics.md and
+// prints the metrics table. Exit 0 on success, 1 on a bad scenario (every error printed with file, key and
+// reason), 2 on a run failure.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "sim_host/offline/MetricsTable.hpp"
+#include "sim_host/offline/OfflineRun.hpp"
+#include "sim_host/offline/Scenario.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"auv_offline: closed-loop simulation of the NN controller, core and plant in one process"};
+  std::string scenario_path;
+  std::string out_dir = "out";
+  std::vector<std::string> only;
+  double duration_s = 0.0;
+  bool no_csv = false;
+  app.add_option("-s,--scenario", scenario_path, "scenario TOML (config/scenarios/*.toml)")->required();
+  app.add_option("-o,--out", out_dir, "output folder (created)");
+  app.add_option("-c,--controller", only, "run only these controllers (nn, pd, ct)")
+      ->check(CLI::IsMember({"nn", "pd", "ct"}));
+  app.add_option("--duration-s", duration_s, "override the scenario's duration [s]")->check(CLI::PositiveNumber);
+  app.add_flag("--no-csv", no_csv, "write no CSV (benchmarking)");
+  CLI11_PARSE(app, argc, argv);
+
+  auv::config::Loaded<auv::sim::Scenario> loaded = auv::sim::loadScenario(scenario_path);
+  if (!loaded.ok()) {
+    for (const auv::config::ConfigError& e : loaded.errors) {
+      std::cerr << "error: " << e.message() << "\n";
+    }
+    std::cerr << "auv_offline: scenario rejected, nothing was run\n";
+    return 1;
+  }
+  auv::sim::Scenario sc = std::move(*loaded.value);
+  if (duration_s > 0.0) {
+    sc.duration_s = duration_s;
+    if (sc.transient_s >= duration_s) {
+      sc.transient_s = 0.0;
+    }
+  }
+  std::vector<auv::sim::ControllerKind> kinds;
+  for (auv::sim::ControllerKind k : sc.controllers) {
+    if (only.empty() || std::find(only.begin(), only.end(), auv::sim::controllerName(k)) != only.end()) {
+      kinds.push_back(k);
+    }
+  }
+  std::filesystem::create_directories(out_dir);
+
+  std::vector<auv::sim::NamedRun> runs;
+  for (auv::sim::ControllerKind k : kinds) {
+    const std::string csv = no_csv ? "" : out_dir + "/" + auv::sim::controllerName(k) + ".csv";
+    auv::sim::OfflineRunResult r = auv::sim::runOffline(sc, k, csv);
+    if (!r.ok) {
+      std::cerr << "auv_offline: " << auv::sim::controllerName(k) << ": " << r.error << "\n";
+      return 2;
+    }
+    std::cerr << auv::sim::controllerName(k) << ": " << r.ticks << " ticks in " << r.wall_s << " s ("
+              << r.realtime_factor << "x real time), rejected frames nav " << r.nav_rejects << " cmd "
+              << r.cmd_rejects << (csv.empty() ? "" : ", " + csv) << "\n";
+    runs.push_back({k, r});
+  }
+  const std::string md = auv::sim::metricsMarkdown(sc, runs);
+  std::ofstream(out_dir + "/metrics.md") << md;
+  std::cout << md;
+  return 0;
+}
