@@ -5,7 +5,9 @@
 #include <cmath>
 
 #include "TestLayouts.hpp"
+#include "allocation/AllocationTestLayouts.hpp"
 #include "core/ControlCore.hpp"
+#include "core/allocation/ThrustCurve.hpp"
 
 namespace auv::core {
 namespace {
@@ -58,9 +60,10 @@ void BM_NnControllerStepPdOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_NnControllerStepPdOnly);
 
-void allocationBench(benchmark::State& state, Scalar scale) {
+void allocationBench(benchmark::State& state, Scalar scale,
+                     const ThrusterLayout& layout = test::eightThrusterLayout(40.0, 32.0, 0.0)) {
   ControlAllocator a;
-  if (!a.init(test::eightThrusterLayout(40.0, 32.0, 0.0), AllocationParams{})) {
+  if (!a.init(layout, AllocationParams{})) {
     state.SkipWithError("layout rejected");
     return;
   }
@@ -78,6 +81,23 @@ void BM_Allocation8Feasible(benchmark::State& state) { allocationBench(state, 1.
 void BM_Allocation8Saturated(benchmark::State& state) { allocationBench(state, 8.0); }
 BENCHMARK(BM_Allocation8Feasible);
 BENCHMARK(BM_Allocation8Saturated);
+// Same wrenches on the BlueROV2 Heavy with T200 curves (the command inverse is not closed-form there).
+void BM_Allocation8T200Feasible(benchmark::State& state) { allocationBench(state, 1.0, test::blueRov2Heavy()); }
+void BM_Allocation8T200Saturated(benchmark::State& state) { allocationBench(state, 8.0, test::blueRov2Heavy()); }
+BENCHMARK(BM_Allocation8T200Feasible);
+BENCHMARK(BM_Allocation8T200Saturated);
+
+// One T200 thrust → command inverse, thrust swept over the whole forward/reverse range.
+void BM_ThrustToCommandT200(benchmark::State& state) {
+  const ThrusterParams p = test::blueRov2Heavy().thrusters[0];
+  Scalar k = 0.0;
+  for (auto _ : state) {
+    k += 1e-3;
+    Scalar c = thrustToCommand(p, 45.0 * std::sin(k));
+    benchmark::DoNotOptimize(c);
+  }
+}
+BENCHMARK(BM_ThrustToCommandT200);
 
 void BM_ControlCoreStep(benchmark::State& state) {
   ControlCore core;

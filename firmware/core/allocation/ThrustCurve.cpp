@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace auv::core {
 namespace {
@@ -34,11 +35,46 @@ constexpr Scalar kT200PeakInput = 0.9716561711867705;   //!< s_pk [-]
 constexpr Scalar kT200PeakThrustN = 30.62175337062726;  //!< F(s_pk) [N]
 
 constexpr int kInverseBisectionSteps = 60;  //!< 2⁻⁶⁰ ≈ 8.7e-19 of the bracket: below double resolution
+constexpr int kInverseNewtonSteps = 8;      //!< Newton passes before the bisection fallback
+constexpr Scalar kNewtonStepTol = 1e-15;    //!< relative Newton step counted as converged [-]
+constexpr Scalar kDoubleEps = std::numeric_limits<Scalar>::epsilon();  //!< 2⁻⁵² [-]
+/// Multiple of eps·Σ|c_k|·s^k bounding the round-off of the computed polynomial (10 Horner flops, slack 3×).
+constexpr Scalar kHornerNoiseFactor = 32.0;
+/// Below this y the inverse is started from the linear term (g ≈ c₁·s/F_pk); above kPeakGuessY from the
+/// quadratic expansion about the peak; between them from y itself (g is close to the identity there). [-]
+constexpr Scalar kPeakGuessY = 0.8;
 
 Scalar t200Polynomial(Scalar v) {
   const Scalar v2 = v * v;
   return v * (kT200C1 + v2 * (kT200C3 + v2 * (kT200C5 + v2 * (kT200C7 + v2 * kT200C9))));
 }
+
+/// dF/dV of the T200 polynomial [N].
+constexpr Scalar t200Derivative(Scalar v) {
+  const Scalar v2 = v * v;
+  return kT200C1 +
+         v2 * (3.0 * kT200C3 + v2 * (5.0 * kT200C5 + v2 * (7.0 * kT200C7 + v2 * 9.0 * kT200C9)));
+}
+
+/// Σ|c_k|·|v|^k: scale of the round-off in t200Polynomial(v) [N].
+Scalar t200AbsPolynomial(Scalar v) {
+  const Scalar a = std::abs(v);
+  const Scalar v2 = v * v;
+  return a * (std::abs(kT200C1) +
+              v2 * (std::abs(kT200C3) +
+                    v2 * (std::abs(kT200C5) + v2 * (std::abs(kT200C7) + v2 * std::abs(kT200C9)))));
+}
+
+/// −g''(s_pk)/2 of the normalised shape: g(s) ≈ 1 − κ(s_pk − s)² near the peak [-].
+constexpr Scalar t200PeakCurvature() {
+  const Scalar v = kT200PeakInput;
+  const Scalar v2 = v * v;
+  const Scalar second =
+      v * (6.0 * kT200C3 + v2 * (20.0 * kT200C5 + v2 * (42.0 * kT200C7 + v2 * 72.0 * kT200C9)));
+  return -0.5 * second / kT200PeakThrustN;
+}
+constexpr Scalar kT200PeakCurvature = t200PeakCurvature();
+static_assert(kT200PeakCurvature > 0.0, "the T200 polynomial has a maximum at s_pk");
 
 /// Normalised shape g(s), s ∈ [0, 1] → [0, 1], non-decreasing.
 Scalar shape(ThrustCurveKind kind, Scalar s) {
@@ -52,6 +88,52 @@ Scalar shape(ThrustCurveKind kind, Scalar s) {
   }
 }
 
+/// s ∈ (0, s_pk) with g(s) = y for the T200 shape, y ∈ (0, 1). g is strictly increasing there.
+/// Newton on F(s)/F_pk − y inside a bracket [lo, hi] that every evaluation narrows by the sign of the
+/// residual; a step leaving the bracket is replaced by its midpoint. Converged when the step is below
+/// kNewtonStepTol·s or the residual is within the polynomial's round-off (near the flat peak no double
+/// resolves the root any better). Not converged after kInverseNewtonSteps → fixed-count bisection of the
+/// remaining bracket (the former algorithm). Bounded: ≤ 8 + 60 evaluations; typically 2…6.
+Scalar t200InverseShape(Scalar y) {
+  Scalar lo = 0.0;
+  Scalar hi = kT200PeakInput;
+  Scalar s = 0.0;
+  if (y > kPeakGuessY) {
+    s = kT200PeakInput - std::sqrt((1.0 - y) / kT200PeakCurvature);
+  } else {
+    s = std::min(y * (kT200PeakThrustN / kT200C1), y);
+  }
+  s = std::clamp(s, lo, hi);
+  for (int i = 0; i < kInverseNewtonSteps; ++i) {
+    const Scalar f = t200Polynomial(s) / kT200PeakThrustN - y;
+    if (f < 0.0) {
+      lo = s;
+    } else if (f > 0.0) {
+      hi = s;
+    } else {
+      return s;
+    }
+    const Scalar d = t200Derivative(s) / kT200PeakThrustN;
+    const Scalar noise = kHornerNoiseFactor * kDoubleEps * t200AbsPolynomial(s) / kT200PeakThrustN;
+    const Scalar step = f / d;  // d ≤ 0 or non-finite → next is rejected below
+    const Scalar next = s - step;
+    const bool in_bracket = d > 0.0 && next >= lo && next <= hi;
+    if (in_bracket && (std::abs(step) <= kNewtonStepTol * s || std::abs(f) <= noise)) {
+      return next;
+    }
+    s = in_bracket ? next : 0.5 * (lo + hi);
+  }
+  for (int i = 0; i < kInverseBisectionSteps; ++i) {
+    const Scalar mid = 0.5 * (lo + hi);
+    if (t200Polynomial(mid) / kT200PeakThrustN < y) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return 0.5 * (lo + hi);
+}
+
 /// Smallest s ∈ [0, 1] with g(s) = y, y ∈ [0, 1].
 Scalar inverseShape(ThrustCurveKind kind, Scalar y) {
   if (y <= 0.0) {
@@ -62,18 +144,7 @@ Scalar inverseShape(ThrustCurveKind kind, Scalar y) {
       if (y >= 1.0) {
         return kT200PeakInput;
       }
-      // g is strictly increasing on [0, s_pk]: fixed-count bisection, deterministic cost.
-      Scalar lo = 0.0;
-      Scalar hi = kT200PeakInput;
-      for (int i = 0; i < kInverseBisectionSteps; ++i) {
-        const Scalar mid = 0.5 * (lo + hi);
-        if (shape(kind, mid) < y) {
-          lo = mid;
-        } else {
-          hi = mid;
-        }
-      }
-      return 0.5 * (lo + hi);
+      return t200InverseShape(y);
     }
     case ThrustCurveKind::kQuadratic:
     default:
