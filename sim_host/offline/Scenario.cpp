@@ -49,9 +49,11 @@ std::string resolve(const std::string& scenario_file, const std::string& relativ
   return (std::filesystem::path(scenario_file).parent_path() / p).lexically_normal().string();
 }
 
-/// Merge a sub-file's errors; they already name their own file.
+/// Merge a referenced file's errors (they name their own file) and, if it was rejected, say which scenario
+/// key pointed at it, so the scenario error names the scenario file, the key and the reason.
 template <class T>
-bool take(config::Loaded<T>&& loaded, T& out, std::vector<config::ConfigError>& errors) {
+bool take(config::Loaded<T>&& loaded, T& out, std::vector<config::ConfigError>& errors, const std::string& path,
+          const char* key, const std::string& resolved) {
   for (config::ConfigError& e : loaded.errors) {
     errors.push_back(std::move(e));
   }
@@ -59,6 +61,9 @@ bool take(config::Loaded<T>&& loaded, T& out, std::vector<config::ConfigError>& 
     out = std::move(*loaded.value);
     return true;
   }
+  const bool unreadable = !std::filesystem::is_regular_file(resolved);
+  errors.push_back({path, std::string("scenario.") + key,
+                    (unreadable ? "cannot read " : "rejected (see its errors): ") + resolved});
   return false;
 }
 
@@ -175,14 +180,17 @@ config::Loaded<Scenario> loadScenario(const std::string& path) {
   root.finish();
 
   if (!sc.controller_file.empty()) {
-    take(config::loadController(resolve(path, sc.controller_file)), sc.core.controller, errors);
+    const std::string f = resolve(path, sc.controller_file);
+    take(config::loadController(f), sc.core.controller, errors, path, "controller", f);
   }
   if (!sc.trajectory_file.empty()) {
-    take(config::loadTrajectory(resolve(path, sc.trajectory_file)), sc.core.reference, errors);
+    const std::string f = resolve(path, sc.trajectory_file);
+    take(config::loadTrajectory(f), sc.core.reference, errors, path, "trajectory", f);
   }
   if (!sc.thrusters_file.empty()) {
     config::ThrusterConfig tc;
-    if (take(config::loadThrusters(resolve(path, sc.thrusters_file)), tc, errors)) {
+    const std::string f = resolve(path, sc.thrusters_file);
+    if (take(config::loadThrusters(f), tc, errors, path, "thrusters", f)) {
       sc.core.thrusters = tc.layout;
       sc.core.allocation = tc.allocation;
     }

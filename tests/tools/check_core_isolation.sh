@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# check_core_isolation.sh — the OS-free libraries (firmware/core, firmware/protocol) include only Eigen,
+# check_core_isolation.sh — the OS-free libraries (firmware/core, firmware/protocol, firmware/app's node) include only Eigen,
 # freestanding-friendly standard headers and each other; they link only Eigen (and the HAL's plain headers).
 # Usage: check_core_isolation.sh <source_dir> <core link libs> <protocol link libs>
 # Exit 0 when clean; otherwise prints every offending line and exits 1.
@@ -32,6 +32,7 @@ check_dir() {
 
 check_dir "$src/firmware/core" 'core'
 check_dir "$src/firmware/protocol" 'core|protocol|hal/CanFrame.hpp|hal'
+check_dir "$src/firmware/app" 'core|protocol|hal/CanFrame.hpp|hal/CanPort.hpp|app'
 
 # Link check: the core links Eigen only; private build-flag targets arrive as private:<name>.
 for lib in $core_libs; do
@@ -53,7 +54,7 @@ while IFS= read -r f; do
   while IFS= read -r hit; do
     echo "FORBIDDEN construct in OS-free code: $f:$hit"; status=1
   done < <(sed -E 's#//.*$##' "$f" | grep -nE "$pattern")
-done < <(find "$src/firmware/core" "$src/firmware/protocol" -name '*.hpp' -o -name '*.cpp')
+done < <(find "$src/firmware/core" "$src/firmware/protocol" "$src/firmware/app" -name '*.hpp' -o -name '*.cpp')
 
 [[ $status -eq 0 ]] && echo "core isolation: OK (includes, links, constructs)"
 exit $status
