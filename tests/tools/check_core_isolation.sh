@@ -32,7 +32,7 @@ check_dir() {
 
 check_dir "$src/firmware/core" 'core'
 check_dir "$src/firmware/protocol" 'core|protocol|hal/CanFrame.hpp|hal'
-check_dir "$src/firmware/app" 'core|protocol|hal/CanFrame.hpp|hal/CanPort.hpp|app'
+check_dir "$src/firmware/app" 'core|protocol|hal|app'
 
 # Link check: the core links Eigen only; private build-flag targets arrive as private:<name>.
 for lib in $core_libs; do

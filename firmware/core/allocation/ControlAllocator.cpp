@@ -29,8 +29,9 @@
 // towards 0 as fast as the rate window allows, kFaultNonFiniteInput.
 #include "core/allocation/ControlAllocator.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
-#include <Eigen/LU>
+#include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <array>
@@ -46,6 +47,7 @@ constexpr Scalar kResidualTolerance = 1e-9;   //!< wrench met: scaled residual �
 constexpr Scalar kTieToleranceRad = 1e-9;     //!< direction errors this close count as equal [rad]
 constexpr Scalar kVertexDetMin = 1e-10;       //!< |det| of normalised constraint rows below → skip [-]
 constexpr Scalar kVertexFeasTol = 1e-9;       //!< constraint slack allowed at a vertex (normalised) [N]
+constexpr Scalar kFastSolveMinInvCond = 1e-6;  //!< normal-equation solve only above this 1/cond(G) [-]
 constexpr Scalar kRowNormMin = 1e-12;         //!< constraint rows shorter than this are constant [-]
 constexpr int kLpVars = 3;                    //!< α plus up to kMaxNullity null-space coordinates
 constexpr int kMaxLpRows = 2 * kMaxThrusters + 2;
@@ -61,7 +63,7 @@ ThrusterVector clampToBox(const ThrusterVector& f, const ThrusterVector& lo, con
 
 /// Fixed storage for the constraints a·x ≤ b of the scaling LP, rows normalised to unit length.
 struct LpConstraints {
-  std::array<LpRow, kMaxLpRows> a{};
+  std::array<Vector3, kMaxLpRows> a{};  //!< unit normals (kLpVars = 3 components)
   std::array<Scalar, kMaxLpRows> b{};
   int rows = 0;
   bool infeasible = false;
@@ -75,16 +77,16 @@ struct LpConstraints {
       return;
     }
     if (rows < kMaxLpRows) {
-      a[static_cast<std::size_t>(rows)] = row / n;
+      a[static_cast<std::size_t>(rows)] = row.transpose() / n;
       b[static_cast<std::size_t>(rows)] = rhs / n;
       ++rows;
     }
   }
 
-  [[nodiscard]] bool satisfied(const Eigen::Matrix<Scalar, kLpVars, 1>& x) const {
+  [[nodiscard]] bool satisfied(const Vector3& x) const {
     for (int j = 0; j < rows; ++j) {
       const auto idx = static_cast<std::size_t>(j);
-      if (a[idx].dot(x.transpose()) > b[idx] + kVertexFeasTol) {
+      if (a[idx].dot(x) > b[idx] + kVertexFeasTol) {
         return false;
       }
     }
@@ -238,6 +240,60 @@ Scalar ControlAllocator::residual(const Vector6& tau, const ThrusterVector& f) c
   return scaledWrenchNorm(err, length_m_);
 }
 
+/// Weighted minimum-norm least-squares f over the free set for B f = r (entries outside the set 0), i.e.
+/// P_free·r. In the scaled columns B_s = B_free W^{-1/2} (f = W^{-1/2} y), well-conditioned free sets are
+/// solved through a normal matrix with LDLT instead of the 6×8 SVD — the same P in exact arithmetic:
+///   ≥ 6 free columns (rank 6): G = B_s B_sᵀ (6×6), y = B_sᵀ G⁻¹ r;
+///   < 6 free columns (full column rank): H = B_sᵀ B_s (free block of an 8×8, identity elsewhere),
+///   y = H⁻¹ B_sᵀ r.
+/// Accepted only if 1/(‖M⁻¹‖_F·tr M) (≤ λ_min/λ_max of the normal matrix M) exceeds kFastSolveMinInvCond, so
+/// the squared conditioning costs at most ~1e6·eps relative and the SVD's rank decision (σ ratio 1e-9) could
+/// not differ; otherwise (near-singular or rank-deficient free sets) the SVD pseudo-inverse as before.
+ThrusterVector ControlAllocator::freeSolve(ThrusterMask free, const Vector6& r) const {
+  EffectivenessMatrix bs = EffectivenessMatrix::Zero();
+  ThrusterVector in_set = ThrusterVector::Zero();
+  int n_free = 0;
+  for (int i = 0; i < kMaxThrusters; ++i) {
+    if (bit(free, i)) {
+      bs.col(i) = b_.col(i) * inv_sqrt_w_(i);
+      in_set(i) = 1.0;
+      ++n_free;
+    }
+  }
+  ThrusterVector y = ThrusterVector::Zero();
+  bool solved = false;
+  if (n_free >= kDof) {
+    const Matrix6 g = bs * bs.transpose();
+    const Eigen::LDLT<Matrix6> ldlt(g);
+    if (ldlt.info() == Eigen::Success && ldlt.isPositive()) {
+      const Matrix6 g_inv = ldlt.solve(Matrix6::Identity());
+      if (g_inv.allFinite() && g_inv.norm() * g.trace() * kFastSolveMinInvCond < 1.0) {
+        y = bs.transpose() * (g_inv * r);
+        solved = true;
+      }
+    }
+  } else if (n_free > 0) {
+    Matrix8 h = bs.transpose() * bs;
+    const Scalar trace = h.trace();
+    h.diagonal() += ThrusterVector::Ones() - in_set;  // decoupled unit pivots for the fixed thrusters
+    const Eigen::LDLT<Matrix8> ldlt(h);
+    if (ldlt.info() == Eigen::Success && ldlt.isPositive()) {
+      const Matrix8 h_inv = ldlt.solve(Matrix8::Identity());
+      const Matrix8 h_inv_free = in_set.asDiagonal() * h_inv * in_set.asDiagonal();
+      if (h_inv.allFinite() && h_inv_free.norm() * trace * kFastSolveMinInvCond < 1.0) {
+        y = h_inv_free * (bs.transpose() * r);
+        solved = true;
+      }
+    }
+  }
+  if (!solved) {
+    PseudoInverse p_free;
+    weightedPseudoInverse(free, p_free, nullptr);
+    return p_free * r;  // rows of p_free outside the free set are zero
+  }
+  return inv_sqrt_w_.cwiseProduct(y).cwiseProduct(in_set);
+}
+
 ThrusterVector ControlAllocator::redistribute(const Vector6& tau, const ThrusterVector& f_u,
                                               const ThrusterVector& lo, const ThrusterVector& hi) const {
   ThrusterVector f = f_u;
@@ -263,9 +319,7 @@ ThrusterVector ControlAllocator::redistribute(const Vector6& tau, const Thruster
       break;
     }
     const Vector6 r = tau - b_ * fixed;
-    PseudoInverse p_free;
-    weightedPseudoInverse(free, p_free, nullptr);
-    f = fixed + p_free * r;  // rows of p_free outside the free set are zero
+    f = fixed + freeSolve(free, r);
   }
   return clampToBox(f, lo, hi);
 }
@@ -294,47 +348,59 @@ bool ControlAllocator::maxScale(const ThrusterVector& f_u, const ThrusterVector&
   bool found = false;
   Scalar best_alpha = 0.0;
   Scalar best_z = 0.0;
-  Eigen::Matrix<Scalar, kLpVars, 1> best_x = Eigen::Matrix<Scalar, kLpVars, 1>::Zero();
-  std::array<int, kLpVars> idx{};
-  const auto try_vertex = [&]() {
-    Matrix3 a = Matrix3::Identity();  // unused variables (m < 3) pinned to 0 by identity rows
-    Vector3 rhs = Vector3::Zero();
-    for (int r = 0; r < m; ++r) {
-      const auto j = static_cast<std::size_t>(idx[static_cast<std::size_t>(r)]);
-      a.row(r) = lp.a[j];
-      rhs(r) = lp.b[j];
-    }
-    if (std::abs(a.determinant()) < kVertexDetMin) {
-      return;
-    }
-    const Vector3 x = a.partialPivLu().solve(rhs);
-    if (!x.allFinite() || !lp.satisfied(x)) {
-      return;
-    }
+  Vector3 best_x = Vector3::Zero();
+  // Keeps x if it beats the best so far (largest α, ties within 1e-12 → smallest ‖z‖) and is feasible;
+  // the feasibility scan (all rows) is only paid for a vertex that would be kept.
+  const auto consider = [&](const Vector3& x) {
     const Scalar z_norm = x.tail<2>().norm();
-    if (!found || x(0) > best_alpha + 1e-12 || (x(0) >= best_alpha - 1e-12 && z_norm < best_z)) {
-      found = true;
-      best_alpha = x(0);
-      best_z = z_norm;
-      best_x = x;
+    const bool better =
+        !found || x(0) > best_alpha + 1e-12 || (x(0) >= best_alpha - 1e-12 && z_norm < best_z);
+    if (!better || !lp.satisfied(x)) {
+      return;
+    }
+    found = true;
+    best_alpha = x(0);
+    best_z = z_norm;
+    best_x = x;
+  };
+  // Vertex of rows a0, a1, a2 (unit normals; identity rows pin unused variables to 0 when m < 3) by
+  // Cramer's rule in cross-product form: det = (a0×a1)·a2, x = (b0·a1×a2 + b1·a2×a0 + b2·a0×a1) / det.
+  const auto solve = [&](const Vector3& a0, const Vector3& a1, const Vector3& a2, const Vector3& a01,
+                         Scalar b0, Scalar b1, Scalar b2) {
+    const Scalar det = a01.dot(a2);
+    if (std::abs(det) < kVertexDetMin) {
+      return;
+    }
+    const Vector3 x = (b0 * a1.cross(a2) + b1 * a2.cross(a0) + b2 * a01) / det;
+    if (x.allFinite()) {
+      consider(x);
     }
   };
-  // All m-subsets of the rows; m ≤ 3 and rows ≤ 18 bound this at C(18, 3) = 816 solves.
+  const Vector3 e1 = Vector3::UnitY();
+  const Vector3 e2 = Vector3::UnitZ();
+  // All m-subsets of the rows in lexicographic order; m ≤ 3 and rows ≤ 18 bound this at C(18, 3) = 816.
   for (int c0 = 0; c0 < lp.rows; ++c0) {
-    idx[0] = c0;
+    const auto i0 = static_cast<std::size_t>(c0);
+    const Vector3& a0 = lp.a[i0];
     if (m == 1) {
-      try_vertex();
+      solve(a0, e1, e2, a0.cross(e1), lp.b[i0], 0.0, 0.0);
       continue;
     }
     for (int c1 = c0 + 1; c1 < lp.rows; ++c1) {
-      idx[1] = c1;
+      const auto i1 = static_cast<std::size_t>(c1);
+      const Vector3& a1 = lp.a[i1];
+      const Vector3 a01 = a0.cross(a1);
       if (m == 2) {
-        try_vertex();
+        solve(a0, a1, e2, a01, lp.b[i0], lp.b[i1], 0.0);
+        continue;
+      }
+      // |det| ≤ ‖a0×a1‖·‖a2‖ = ‖a0×a1‖ for unit rows: no third row can make a usable vertex.
+      if (a01.norm() < kVertexDetMin) {
         continue;
       }
       for (int c2 = c1 + 1; c2 < lp.rows; ++c2) {
-        idx[2] = c2;
-        try_vertex();
+        const auto i2 = static_cast<std::size_t>(c2);
+        solve(a0, a1, lp.a[i2], a01, lp.b[i0], lp.b[i1], lp.b[i2]);
       }
     }
   }
@@ -367,18 +433,18 @@ AllocationResult ControlAllocator::allocate(const Vector6& tau_body) {
     res.faults |= kFaultNonFiniteInput;
     f = clampToBox(ThrusterVector::Zero(), lo, hi);
   } else {
-    const ThrusterVector f_u = pinv_ * tau;
-    const Vector6 tau_r = b_ * f_u;
     const Scalar tol = kResidualTolerance * std::max(1.0, scaledWrenchNorm(tau, length_m_));
+    const ThrusterVector f_u = pinv_ * tau;
     const bool inside = (f_u.array() >= lo.array()).all() && (f_u.array() <= hi.array()).all();
     if (inside) {
-      f = f_u;
+      f = f_u;  // already inside the box: nothing below is needed
       res.method = AllocationMethod::kUnconstrained;
     } else {
       res.saturated = true;
+      const Vector6 tau_r = b_ * f_u;
       const ThrusterVector f_rpi = redistribute(tau_r, f_u, lo, hi);
       if (residual(tau_r, f_rpi) <= tol) {
-        f = f_rpi;
+        f = f_rpi;  // met τ_r exactly: the vertex search is skipped
         res.method = AllocationMethod::kRedistributed;
       } else {
         // Candidates: RPI, plain clipping, exact maximal scaling. Smallest direction error wins.
@@ -392,7 +458,7 @@ AllocationResult ControlAllocator::allocate(const Vector6& tau_body) {
           const ThrusterVector& fc = cand[static_cast<std::size_t>(c)];
           const Vector6 w = b_ * fc;
           const Scalar err = wrenchDirectionErrorRad(tau, w, length_m_);
-          const Scalar rs = residual(tau, fc);
+          const Scalar rs = scaledWrenchNorm(w - tau, length_m_);  // = residual(tau, fc)
           if (c == 0 || err < best_err - kTieToleranceRad ||
               (err <= best_err + kTieToleranceRad && rs < best_res)) {
             best_err = err;
@@ -402,9 +468,10 @@ AllocationResult ControlAllocator::allocate(const Vector6& tau_body) {
           }
         }
       }
+      f = clampToBox(f, lo, hi);  // no limit is ever exceeded, whatever path produced f
     }
-    f = clampToBox(f, lo, hi);  // no limit is ever exceeded, whatever path produced f
-    if (residual(tau, f) > tol) {
+    res.achieved = b_ * f;
+    if (scaledWrenchNorm(res.achieved - tau, length_m_) > tol) {  // = residual(tau, f)
       res.faults |= kFaultAllocationInfeasible;
     }
   }
@@ -414,7 +481,9 @@ AllocationResult ControlAllocator::allocate(const Vector6& tau_body) {
     res.command(i) = bit(enabled_, i) ? thrustToCommand(layout_.thrusters[static_cast<std::size_t>(i)], f(i))
                                       : 0.0;
   }
-  res.achieved = b_ * f;
+  if (!tau_finite || enabled_ == 0U) {
+    res.achieved = b_ * f;
+  }
   res.direction_error_rad = wrenchDirectionErrorRad(tau, res.achieved, length_m_);
   return res;
 }

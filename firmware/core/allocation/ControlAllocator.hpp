@@ -60,6 +60,7 @@ class ControlAllocator {
  private:
   void rebuild();
   void weightedPseudoInverse(ThrusterMask mask, PseudoInverse& pinv, int* rank) const;
+  [[nodiscard]] ThrusterVector freeSolve(ThrusterMask free, const Vector6& r) const;
   [[nodiscard]] ThrusterVector redistribute(const Vector6& tau, const ThrusterVector& f_u,
                                             const ThrusterVector& lo, const ThrusterVector& hi) const;
   [[nodiscard]] bool maxScale(const ThrusterVector& f_u, const ThrusterVector& lo, const ThrusterVector& hi,
