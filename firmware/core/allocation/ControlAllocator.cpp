@@ -29,7 +29,6 @@
 // towards 0 as fast as the rate window allows, kFaultNonFiniteInput.
 #include "core/allocation/ControlAllocator.hpp"
 
-#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
@@ -83,16 +82,85 @@ struct LpConstraints {
     }
   }
 
-  [[nodiscard]] bool satisfied(const Vector3& x) const {
+  /// a·x ≤ b + tol for every row. The row that rejected the previous vertex is tried first (neighbouring
+  /// vertices tend to violate the same constraint); the answer does not depend on the order.
+  [[nodiscard]] bool satisfied(const Vector3& x) {
+    const auto last = static_cast<std::size_t>(last_violated);
+    if (last_violated < rows && a[last].dot(x) > b[last] + kVertexFeasTol) {
+      return false;
+    }
     for (int j = 0; j < rows; ++j) {
       const auto idx = static_cast<std::size_t>(j);
       if (a[idx].dot(x) > b[idx] + kVertexFeasTol) {
+        last_violated = j;
         return false;
       }
     }
     return true;
   }
+
+  int last_violated = 0;  //!< row that rejected the last vertex tried
 };
+
+/// Solves M x = rhs for symmetric positive definite M by Cholesky M = L Lᵀ (no pivoting: backward stable
+/// for SPD; N ≤ 8, O(N³) flops, bounded loops). `pad` trailing-decoupled unit diagonal entries of M do not
+/// belong to the system proper. Refuses (false) unless the proper block satisfies
+/// λ_min/λ_max ≥ 1/(‖L⁻¹‖_F²·tr M) > min_inv_cond (λ_min = 1/‖L⁻¹‖₂² ≥ 1/‖L⁻¹‖_F², λ_max ≤ tr M).
+template <int N>
+bool conditionedSpdSolve(const Eigen::Matrix<Scalar, N, N>& m, const Eigen::Matrix<Scalar, N, 1>& rhs,
+                         Scalar proper_trace, int pad, Scalar min_inv_cond, Eigen::Matrix<Scalar, N, 1>& x) {
+  Eigen::Matrix<Scalar, N, N> l = Eigen::Matrix<Scalar, N, N>::Zero();
+  for (int j = 0; j < N; ++j) {
+    Scalar d = m(j, j);
+    for (int k = 0; k < j; ++k) {
+      d -= l(j, k) * l(j, k);
+    }
+    if (!(d > 0.0)) {
+      return false;  // not positive definite (or NaN)
+    }
+    l(j, j) = std::sqrt(d);
+    for (int i = j + 1; i < N; ++i) {
+      Scalar v = m(i, j);
+      for (int k = 0; k < j; ++k) {
+        v -= l(i, k) * l(j, k);
+      }
+      l(i, j) = v / l(j, j);
+    }
+  }
+  // ‖L⁻¹‖_F² column by column (L⁻¹ lower triangular).
+  Scalar inv_norm2 = 0.0;
+  for (int j = 0; j < N; ++j) {
+    Eigen::Matrix<Scalar, N, 1> col = Eigen::Matrix<Scalar, N, 1>::Zero();
+    col(j) = 1.0 / l(j, j);
+    for (int i = j + 1; i < N; ++i) {
+      Scalar v = 0.0;
+      for (int k = j; k < i; ++k) {
+        v -= l(i, k) * col(k);
+      }
+      col(i) = v / l(i, i);
+    }
+    inv_norm2 += col.squaredNorm();
+  }
+  inv_norm2 -= static_cast<Scalar>(pad);  // the decoupled unit pivots contribute exactly 1 each
+  if (!std::isfinite(inv_norm2) || !(inv_norm2 * proper_trace * min_inv_cond < 1.0)) {
+    return false;
+  }
+  Eigen::Matrix<Scalar, N, 1> z = rhs;  // L z = rhs, then Lᵀ x = z
+  for (int i = 0; i < N; ++i) {
+    for (int k = 0; k < i; ++k) {
+      z(i) -= l(i, k) * z(k);
+    }
+    z(i) /= l(i, i);
+  }
+  for (int i = N - 1; i >= 0; --i) {
+    for (int k = i + 1; k < N; ++k) {
+      z(i) -= l(k, i) * z(k);
+    }
+    z(i) /= l(i, i);
+  }
+  x = z;
+  return x.allFinite();
+}
 
 }  // namespace
 
@@ -263,27 +331,37 @@ ThrusterVector ControlAllocator::freeSolve(ThrusterMask free, const Vector6& r) 
   ThrusterVector y = ThrusterVector::Zero();
   bool solved = false;
   if (n_free >= kDof) {
-    const Matrix6 g = bs * bs.transpose();
-    const Eigen::LDLT<Matrix6> ldlt(g);
-    if (ldlt.info() == Eigen::Success && ldlt.isPositive()) {
-      const Matrix6 g_inv = ldlt.solve(Matrix6::Identity());
-      if (g_inv.allFinite() && g_inv.norm() * g.trace() * kFastSolveMinInvCond < 1.0) {
-        y = bs.transpose() * (g_inv * r);
-        solved = true;
-      }
+    const Matrix6 g = bs.lazyProduct(bs.transpose());  // coefficient-wise: no GEMM blocking
+    Vector6 x = Vector6::Zero();
+    if (conditionedSpdSolve<kDof>(g, r, g.trace(), 0, kFastSolveMinInvCond, x)) {
+      y = bs.transpose() * x;
+      solved = true;
     }
   } else if (n_free > 0) {
-    Matrix8 h = bs.transpose() * bs;
-    const Scalar trace = h.trace();
-    h.diagonal() += ThrusterVector::Ones() - in_set;  // decoupled unit pivots for the fixed thrusters
-    const Eigen::LDLT<Matrix8> ldlt(h);
-    if (ldlt.info() == Eigen::Success && ldlt.isPositive()) {
-      const Matrix8 h_inv = ldlt.solve(Matrix8::Identity());
-      const Matrix8 h_inv_free = in_set.asDiagonal() * h_inv * in_set.asDiagonal();
-      if (h_inv.allFinite() && h_inv_free.norm() * trace * kFastSolveMinInvCond < 1.0) {
-        y = h_inv_free * (bs.transpose() * r);
-        solved = true;
+    // Free columns first, then unit pivots for the rest: the padding stays decoupled at the end.
+    std::array<int, kMaxThrusters> order{};
+    int k = 0;
+    for (int i = 0; i < kMaxThrusters; ++i) {
+      if (bit(free, i)) {
+        order[static_cast<std::size_t>(k++)] = i;
       }
+    }
+    EffectivenessMatrix packed = EffectivenessMatrix::Zero();
+    for (int j = 0; j < n_free; ++j) {
+      packed.col(j) = bs.col(order[static_cast<std::size_t>(j)]);
+    }
+    Matrix8 h = packed.transpose().lazyProduct(packed);
+    const Scalar trace = h.trace();
+    for (int j = n_free; j < kMaxThrusters; ++j) {
+      h(j, j) = 1.0;
+    }
+    ThrusterVector x = ThrusterVector::Zero();
+    if (conditionedSpdSolve<kMaxThrusters>(h, packed.transpose() * r, trace, kMaxThrusters - n_free,
+                                           kFastSolveMinInvCond, x)) {
+      for (int j = 0; j < n_free; ++j) {
+        y(order[static_cast<std::size_t>(j)]) = x(j);
+      }
+      solved = true;
     }
   }
   if (!solved) {
@@ -369,6 +447,13 @@ bool ControlAllocator::maxScale(const ThrusterVector& f_u, const ThrusterVector&
                          Scalar b0, Scalar b1, Scalar b2) {
     const Scalar det = a01.dot(a2);
     if (std::abs(det) < kVertexDetMin) {
+      return;
+    }
+    // α alone first (x-components of the cross products): a vertex below the best α cannot be kept.
+    const Scalar alpha = (b0 * (a1(1) * a2(2) - a1(2) * a2(1)) + b1 * (a2(1) * a0(2) - a2(2) * a0(1)) +
+                          b2 * a01(0)) /
+                         det;
+    if (found && alpha < best_alpha - 1e-12) {
       return;
     }
     const Vector3 x = (b0 * a1.cross(a2) + b1 * a2.cross(a0) + b2 * a01) / det;
