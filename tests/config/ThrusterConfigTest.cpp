@@ -114,8 +114,8 @@ TEST(ThrusterConfig, NpsLimitsCoverThePaperTrajectoryDemandTheyWereSizedFor) {
     EXPECT_GT(worst, 0.95 * t.max_reverse_thrust_n)
         << "sized tightly: " << cfg.names[static_cast<std::size_t>(i)];
     EXPECT_NEAR(t.max_reverse_thrust_n / t.max_forward_thrust_n, 0.8, 1e-12);
-    // Rate limit = full range in 0.2 s.
-    EXPECT_NEAR(t.rate_limit_n_per_s * 0.2, t.max_forward_thrust_n + t.max_reverse_thrust_n, 1e-9);
+    // Rate limit = full range in 0.05 s (npsauv_thrusters.toml explains why not 0.2 s).
+    EXPECT_NEAR(t.rate_limit_n_per_s * 0.05, t.max_forward_thrust_n + t.max_reverse_thrust_n, 1e-9);
   }
 }
 
