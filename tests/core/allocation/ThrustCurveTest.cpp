@@ -134,6 +134,47 @@ TEST(ThrustCurve, T200PolynomialPeakAndShape) {
   EXPECT_NEAR(thrustToCommand(p, 1.0), s_pk, 1e-12);
 }
 
+// Smallest command c ∈ [0, 1] with commandToThrust(p, c) ≥ t (p: no deadband, sign +1): 200-step bisection on
+// the public forward curve, independent of the inverse under test.
+double referenceCommand(const ThrusterParams& p, double t) {
+  double lo = 0.0;
+  double hi = 1.0;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (commandToThrust(p, mid) < t) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return 0.5 * (lo + hi);
+}
+
+TEST(ThrustCurve, T200InverseMatchesReferenceBisection) {
+  const ThrusterParams p = makeParams(ThrustCurveKind::kT200, 1.0, 1.0, 0.0, 1.0);  // thrust = shape g
+  double worst_rel = 0.0;
+  double worst_flat = 0.0;
+  for (int k = 1; k <= 20000; ++k) {
+    // Linear sweep of (0, 1) plus a log sweep down to 1e-30 and up towards the flat peak (1 − y to 1e-16).
+    const double ys[3] = {k / 20000.0, std::pow(10.0, -30.0 * k / 20000.0),
+                          1.0 - std::pow(10.0, -16.0 * k / 20000.0)};
+    for (const double y : ys) {
+      const double c = thrustToCommand(p, y);
+      if (y <= 1.0 - 1e-6) {
+        // Well-conditioned (g' not small): the root is determined to double precision.
+        const double ref = referenceCommand(p, y);
+        worst_rel = std::max(worst_rel, std::abs(c - ref) / ref);
+      } else {
+        // Flat top (g' → 0 at s_pk): many commands give y within the polynomial's round-off; the thrust
+        // they produce is what matters.
+        worst_flat = std::max(worst_flat, std::abs(commandToThrust(p, c) - y));
+      }
+    }
+  }
+  EXPECT_LT(worst_rel, 1e-12);
+  EXPECT_LT(worst_flat, 1e-13);
+}
+
 TEST(ThrustCurve, ValidityCheck) {
   EXPECT_TRUE(thrustCurveValid(makeParams(ThrustCurveKind::kT200, 51.5, 39.9, 0.07, 1.0)));
   EXPECT_FALSE(thrustCurveValid(makeParams(ThrustCurveKind::kT200, 0.0, 39.9, 0.07, 1.0)));
