@@ -16,6 +16,7 @@
 #include "core/allocation/ThrustCurve.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -40,11 +41,9 @@ constexpr Scalar kNewtonStepTol = 1e-15;    //!< relative Newton step counted as
 constexpr Scalar kDoubleEps = std::numeric_limits<Scalar>::epsilon();  //!< 2⁻⁵² [-]
 /// Multiple of eps·Σ|c_k|·s^k bounding the round-off of the computed polynomial (10 Horner flops, slack 3×).
 constexpr Scalar kHornerNoiseFactor = 32.0;
-/// Below this y the inverse is started from the linear term (g ≈ c₁·s/F_pk); above kPeakGuessY from the
-/// quadratic expansion about the peak; between them from y itself (g is close to the identity there). [-]
-constexpr Scalar kPeakGuessY = 0.8;
+constexpr int kGuessIntervals = 32;  //!< Newton start: linear interpolation in a table of g⁻¹ at y = k/32
 
-Scalar t200Polynomial(Scalar v) {
+constexpr Scalar t200Polynomial(Scalar v) {
   const Scalar v2 = v * v;
   return v * (kT200C1 + v2 * (kT200C3 + v2 * (kT200C5 + v2 * (kT200C7 + v2 * kT200C9))));
 }
@@ -76,6 +75,29 @@ constexpr Scalar t200PeakCurvature() {
 constexpr Scalar kT200PeakCurvature = t200PeakCurvature();
 static_assert(kT200PeakCurvature > 0.0, "the T200 polynomial has a maximum at s_pk");
 
+/// s_k = g⁻¹(k/32), k = 0 … 32 (s_32 = s_pk), by 60-step bisection at compile time: the Newton start.
+/// Linear interpolation is within ~1e-3 of the root below the last interval (2…5 evaluations then).
+constexpr std::array<Scalar, kGuessIntervals + 1> t200InverseTable() {
+  std::array<Scalar, kGuessIntervals + 1> t{};
+  for (int k = 0; k < kGuessIntervals; ++k) {
+    const Scalar y = static_cast<Scalar>(k) / kGuessIntervals;
+    Scalar lo = 0.0;
+    Scalar hi = kT200PeakInput;
+    for (int i = 0; i < kInverseBisectionSteps; ++i) {
+      const Scalar mid = 0.5 * (lo + hi);
+      if (t200Polynomial(mid) / kT200PeakThrustN < y) {
+        lo = mid;
+      } else {
+        hi = mid;
+      }
+    }
+    t[static_cast<std::size_t>(k)] = 0.5 * (lo + hi);
+  }
+  t[kGuessIntervals] = kT200PeakInput;
+  return t;
+}
+constexpr std::array<Scalar, kGuessIntervals + 1> kT200InverseTable = t200InverseTable();
+
 /// Normalised shape g(s), s ∈ [0, 1] → [0, 1], non-decreasing.
 Scalar shape(ThrustCurveKind kind, Scalar s) {
   switch (kind) {
@@ -93,15 +115,19 @@ Scalar shape(ThrustCurveKind kind, Scalar s) {
 /// residual; a step leaving the bracket is replaced by its midpoint. Converged when the step is below
 /// kNewtonStepTol·s or the residual is within the polynomial's round-off (near the flat peak no double
 /// resolves the root any better). Not converged after kInverseNewtonSteps → fixed-count bisection of the
-/// remaining bracket (the former algorithm). Bounded: ≤ 8 + 60 evaluations; typically 2…6.
+/// remaining bracket (the former algorithm). Bounded: ≤ 8 + 60 evaluations; typically 2…5.
 Scalar t200InverseShape(Scalar y) {
   Scalar lo = 0.0;
   Scalar hi = kT200PeakInput;
   Scalar s = 0.0;
-  if (y > kPeakGuessY) {
+  const Scalar t = y * kGuessIntervals;  // y ∈ (0, 1): t ∈ (0, 32)
+  const int k = std::clamp(static_cast<int>(t), 0, kGuessIntervals - 1);
+  if (k == kGuessIntervals - 1) {
+    // Last interval: g⁻¹ has a square-root end at the peak; use g ≈ 1 − κ(s_pk − s)².
     s = kT200PeakInput - std::sqrt((1.0 - y) / kT200PeakCurvature);
   } else {
-    s = std::min(y * (kT200PeakThrustN / kT200C1), y);
+    const auto i = static_cast<std::size_t>(k);
+    s = kT200InverseTable[i] + (kT200InverseTable[i + 1] - kT200InverseTable[i]) * (t - static_cast<Scalar>(k));
   }
   s = std::clamp(s, lo, hi);
   for (int i = 0; i < kInverseNewtonSteps; ++i) {
@@ -195,9 +221,12 @@ Scalar thrustToCommand(const ThrusterParams& p, Scalar thrust_n) {
   const Scalar y = std::min(std::abs(propeller_n) / max_n, 1.0);
   const Scalar s = inverseShape(p.curve, y);
   const Scalar db = p.deadband_command;
-  // Non-zero thrust must leave the deadband even when s underflows (|c| > db strictly).
-  const Scalar just_outside = std::nextafter(db, 1.0);
-  const Scalar mag = std::clamp(db + (1.0 - db) * s, just_outside, 1.0);
+  // Non-zero thrust must leave the deadband even when s underflows (|c| > db strictly): any value above db
+  // is ≥ nextafter(db, 1) already, so the (libm) nextafter is only needed when the sum rounds to db.
+  Scalar mag = std::min(db + (1.0 - db) * s, 1.0);
+  if (!(mag > db)) {
+    mag = std::nextafter(db, 1.0);
+  }
   return forward ? mag : -mag;
 }
 
