@@ -39,4 +39,21 @@ class CanPort {
   [[nodiscard]] virtual CanPortStatus status() const = 0;
 };
 
+/// Transmit outcomes a sender keeps (never retried inside the tick: a full queue is a counted drop).
+struct TxCounters {
+  std::uint32_t would_block = 0U;  //!< frames the port could not queue
+  std::uint32_t errors = 0U;       //!< sends refused because the port was down/broken
+};
+
+/// Send one frame and count what became of it. O(1), never blocks.
+inline IoResult sendCounted(CanPort& port, const CanFrame& frame, TxCounters& counters) {
+  const IoResult r = port.send(frame);
+  if (r == IoResult::kWouldBlock) {
+    ++counters.would_block;
+  } else if (r == IoResult::kError) {
+    ++counters.errors;
+  }
+  return r;
+}
+
 }  // namespace auv::hal

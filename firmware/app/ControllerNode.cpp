@@ -49,16 +49,7 @@ void ControllerNode::sendCommands(const core::ThrusterVector& command, std::uint
   if (protocol::ThrusterCmdCodec::encode(msg, cmd_counter_.next(), frame) == protocol::EncodeStatus::kNonFinite) {
     return;  // cannot happen: the law never returns non-finite commands; nothing is sent rather than garbage
   }
-  switch (port_->send(frame)) {
-    case hal::IoResult::kOk:
-      break;
-    case hal::IoResult::kWouldBlock:
-      ++stats_.tx_would_block;
-      break;
-    case hal::IoResult::kError:
-      ++stats_.tx_errors;
-      break;
-  }
+  static_cast<void>(hal::sendCounted(*port_, frame, stats_.tx));
 }
 
 }  // namespace auv::app

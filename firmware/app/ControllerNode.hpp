@@ -21,8 +21,7 @@ namespace auv::app {
 struct ControllerNodeStats {
   std::uint64_t steps = 0U;            //!< law steps taken
   std::uint64_t standby_ticks = 0U;    //!< service() calls that sent zero commands (no fresh navigation)
-  std::uint32_t tx_would_block = 0U;   //!< ThrusterCmd frames the port could not queue
-  std::uint32_t tx_errors = 0U;
+  hal::TxCounters tx{};                //!< ThrusterCmd sends that were dropped (queue full) or refused
   std::uint32_t rx_unknown_id = 0U;    //!< frames on the port that are not NavState
 };
 

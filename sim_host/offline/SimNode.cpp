@@ -45,16 +45,7 @@ void SimNode::publish(std::uint64_t tick) {
   if (protocol::NavStateCodec::encode(msg, nav_counter_.next(), frame) == protocol::EncodeStatus::kNonFinite) {
     return;  // a diverged plant publishes nothing; the controller goes stale and stops the thrusters
   }
-  switch (port_->send(frame)) {
-    case hal::IoResult::kOk:
-      break;
-    case hal::IoResult::kWouldBlock:
-      ++stats_.tx_would_block;
-      break;
-    case hal::IoResult::kError:
-      ++stats_.tx_errors;
-      break;
-  }
+  static_cast<void>(hal::sendCounted(*port_, frame, stats_.tx));
 }
 
 void SimNode::receive(std::uint64_t tick) {

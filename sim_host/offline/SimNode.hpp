@@ -21,8 +21,7 @@ namespace auv::sim {
 struct SimNodeStats {
   std::uint64_t commands_applied = 0U;  //!< ThrusterCmd frames (Engaged) that reached the ESC models
   std::uint64_t standby_commands = 0U;  //!< ThrusterCmd frames with Readiness = Standby (zero thrust)
-  std::uint32_t tx_would_block = 0U;
-  std::uint32_t tx_errors = 0U;
+  hal::TxCounters tx{};                //!< NavState sends that were dropped (queue full) or refused
   std::uint32_t rx_unknown_id = 0U;
 };
 
