@@ -9,16 +9,19 @@
 //     f_u inside the box → done (exact, the weighted minimum-norm optimum).
 //  2. Redistributed pseudo-inverse (RPI, ≤ max_redistribution_iterations ≤ kMaxThrusters passes): clamp
 //     every free thruster outside its box to the violated bound, remove it from the free set, re-solve the
-//     residual τ_r − B f_fixed with the weighted pseudo-inverse of the free columns (fixed 6×8 SVD), repeat.
-//     Result clamped to the box. If it meets τ_r (scaled residual ≤ 1e-9·max(1, ‖Sτ‖)) → done (exact).
+//     residual τ_r − B f_fixed with the weighted pseudo-inverse of the free columns, repeat (freeSolve:
+//     Cholesky of the 6×6 or ≤ 5×5 normal matrix when it is well-conditioned, else the fixed 6×8 SVD).
+//     Result clamped to the box. If it meets τ_r (scaled residual ≤ 1e-9·max(1, ‖Sτ‖)) → done (exact),
+//     without the LP below.
 //  3. Exact maximal direction-preserving scaling (an LP, solved exactly): every f with B f = α τ_r is
 //     f = α f_u + N z, N a basis of null(B) over the enabled set (dimension k ≤ kMaxNullity = 2). Maximise
 //     α ∈ [0, 1] subject to lo ≤ α f_u + N z ≤ hi. In the (1 + k)-dimensional (α, z) space the optimum is a
-//     vertex; we enumerate all (1+k)-subsets of the ≤ 2·8 + 2 constraints (≤ C(18, 3) = 816 3×3 solves),
-//     keep the feasible vertex with the largest α (ties: smallest ‖z‖). α* = 1 means τ_r is attainable and
-//     this gives B f = τ_r exactly even where RPI failed; α* < 1 gives α*·τ_r, the longest wrench along τ_r
-//     the limits allow (what ArduPilot #34439 asks for). Infeasible (rate windows exclude every multiple of
-//     τ_r, e.g. α = 0) → no candidate.
+//     vertex; we enumerate all (1+k)-subsets of the ≤ 2·8 + 2 constraints (≤ C(18, 3) = 816 3×3 solves
+//     by Cramer's rule; pairs with parallel rows skip their inner loop, a vertex below the best α so far
+//     skips the feasibility scan), keep the feasible vertex with the largest α (ties: smallest ‖z‖). α* = 1
+//     means τ_r is attainable and this gives B f = τ_r exactly even where RPI failed; α* < 1 gives α*·τ_r,
+//     the longest wrench along τ_r the limits allow (what ArduPilot #34439 asks for). Infeasible (rate
+//     windows exclude every multiple of τ_r, e.g. α = 0) → no candidate.
 //  4. Choice (only when 2 did not meet τ): among {RPI result, scaled result (if any), plain clipping
 //     clamp(f_u)} take the smallest direction error (WrenchDirection metric, moments divided by the
 //     characteristic length), ties (≤ 1e-9 rad) broken by the smaller scaled residual. Clipping is a
@@ -42,19 +45,21 @@
 namespace auv::core {
 namespace {
 
-constexpr Scalar kResidualTolerance = 1e-9;   //!< wrench met: scaled residual ≤ this·max(1, ‖Sτ‖) [-]
-constexpr Scalar kTieToleranceRad = 1e-9;     //!< direction errors this close count as equal [rad]
-constexpr Scalar kVertexDetMin = 1e-10;       //!< |det| of normalised constraint rows below → skip [-]
-constexpr Scalar kVertexFeasTol = 1e-9;       //!< constraint slack allowed at a vertex (normalised) [N]
+constexpr Scalar kResidualTolerance = 1e-9;  //!< wrench met: scaled residual ≤ this·max(1, ‖Sτ‖) [-]
+constexpr Scalar kTieToleranceRad = 1e-9;    //!< direction errors this close count as equal [rad]
+constexpr Scalar kVertexDetMin = 1e-10;      //!< |det| of normalised constraint rows below → skip [-]
+constexpr Scalar kVertexFeasTol = 1e-9;      //!< constraint slack allowed at a vertex (normalised) [N]
 constexpr Scalar kFastSolveMinInvCond = 1e-6;  //!< normal-equation solve only above this 1/cond(G) [-]
-constexpr Scalar kRowNormMin = 1e-12;         //!< constraint rows shorter than this are constant [-]
-constexpr int kLpVars = 3;                    //!< α plus up to kMaxNullity null-space coordinates
+constexpr Scalar kRowNormMin = 1e-12;          //!< constraint rows shorter than this are constant [-]
+constexpr int kLpVars = 3;                     //!< α plus up to kMaxNullity null-space coordinates
 constexpr int kMaxLpRows = 2 * kMaxThrusters + 2;
 
 using LpRow = Eigen::Matrix<Scalar, 1, kLpVars>;
 using Matrix8 = Eigen::Matrix<Scalar, kMaxThrusters, kMaxThrusters>;
 
-bool bit(ThrusterMask mask, int i) { return ((mask >> static_cast<unsigned>(i)) & 1U) != 0U; }
+bool bit(ThrusterMask mask, int i) {
+  return ((mask >> static_cast<unsigned>(i)) & 1U) != 0U;
+}
 
 ThrusterVector clampToBox(const ThrusterVector& f, const ThrusterVector& lo, const ThrusterVector& hi) {
   return f.cwiseMax(lo).cwiseMin(hi);
@@ -281,7 +286,9 @@ int ControlAllocator::activeCount() const {
   return n;
 }
 
-void ControlAllocator::reset() { prev_n_.setZero(); }
+void ControlAllocator::reset() {
+  prev_n_.setZero();
+}
 
 ThrusterVector ControlAllocator::unconstrainedThrust(const Vector6& tau_body) const {
   return pinv_ * tau_body;
@@ -418,8 +425,8 @@ bool ControlAllocator::maxScale(const ThrusterVector& f_u, const ThrusterVector&
     lp.add(row, hi(i));
     lp.add(-row, -lo(i));
   }
-  lp.add(LpRow(1.0, 0.0, 0.0), 1.0);    // α ≤ 1
-  lp.add(LpRow(-1.0, 0.0, 0.0), 0.0);   // α ≥ 0
+  lp.add(LpRow(1.0, 0.0, 0.0), 1.0);   // α ≤ 1
+  lp.add(LpRow(-1.0, 0.0, 0.0), 0.0);  // α ≥ 0
   if (lp.infeasible) {
     return false;
   }
@@ -450,9 +457,8 @@ bool ControlAllocator::maxScale(const ThrusterVector& f_u, const ThrusterVector&
       return;
     }
     // α alone first (x-components of the cross products): a vertex below the best α cannot be kept.
-    const Scalar alpha = (b0 * (a1(1) * a2(2) - a1(2) * a2(1)) + b1 * (a2(1) * a0(2) - a2(2) * a0(1)) +
-                          b2 * a01(0)) /
-                         det;
+    const Scalar alpha =
+        (b0 * (a1(1) * a2(2) - a1(2) * a2(1)) + b1 * (a2(1) * a0(2) - a2(2) * a0(1)) + b2 * a01(0)) / det;
     if (found && alpha < best_alpha - 1e-12) {
       return;
     }
@@ -563,8 +569,8 @@ AllocationResult ControlAllocator::allocate(const Vector6& tau_body) {
   prev_n_ = f;
   res.thrust_n = f;
   for (int i = 0; i < layout_.count; ++i) {
-    res.command(i) = bit(enabled_, i) ? thrustToCommand(layout_.thrusters[static_cast<std::size_t>(i)], f(i))
-                                      : 0.0;
+    res.command(i) =
+        bit(enabled_, i) ? thrustToCommand(layout_.thrusters[static_cast<std::size_t>(i)], f(i)) : 0.0;
   }
   if (!tau_finite || enabled_ == 0U) {
     res.achieved = b_ * f;

@@ -51,8 +51,7 @@ constexpr Scalar t200Polynomial(Scalar v) {
 /// dF/dV of the T200 polynomial [N].
 constexpr Scalar t200Derivative(Scalar v) {
   const Scalar v2 = v * v;
-  return kT200C1 +
-         v2 * (3.0 * kT200C3 + v2 * (5.0 * kT200C5 + v2 * (7.0 * kT200C7 + v2 * 9.0 * kT200C9)));
+  return kT200C1 + v2 * (3.0 * kT200C3 + v2 * (5.0 * kT200C5 + v2 * (7.0 * kT200C7 + v2 * 9.0 * kT200C9)));
 }
 
 /// Σ|c_k|·|v|^k: scale of the round-off in t200Polynomial(v) [N].
@@ -127,7 +126,8 @@ Scalar t200InverseShape(Scalar y) {
     s = kT200PeakInput - std::sqrt((1.0 - y) / kT200PeakCurvature);
   } else {
     const auto i = static_cast<std::size_t>(k);
-    s = kT200InverseTable[i] + (kT200InverseTable[i + 1] - kT200InverseTable[i]) * (t - static_cast<Scalar>(k));
+    s = kT200InverseTable[i] +
+        (kT200InverseTable[i + 1] - kT200InverseTable[i]) * (t - static_cast<Scalar>(k));
   }
   s = std::clamp(s, lo, hi);
   for (int i = 0; i < kInverseNewtonSteps; ++i) {
@@ -184,8 +184,8 @@ bool thrustCurveValid(const ThrusterParams& p) {
   const bool sign_ok = p.direction_sign == 1.0 || p.direction_sign == -1.0;
   const bool max_ok = std::isfinite(p.max_forward_thrust_n) && p.max_forward_thrust_n > 0.0 &&
                       std::isfinite(p.max_reverse_thrust_n) && p.max_reverse_thrust_n > 0.0;
-  const bool db_ok = std::isfinite(p.deadband_command) && p.deadband_command >= 0.0 &&
-                     p.deadband_command < 1.0;
+  const bool db_ok =
+      std::isfinite(p.deadband_command) && p.deadband_command >= 0.0 && p.deadband_command < 1.0;
   const bool rate_ok = std::isfinite(p.rate_limit_n_per_s) && p.rate_limit_n_per_s >= 0.0;
   const bool kind_ok = p.curve == ThrustCurveKind::kQuadratic || p.curve == ThrustCurveKind::kT200;
   return sign_ok && max_ok && db_ok && rate_ok && kind_ok;
