@@ -221,7 +221,7 @@ void ControlAllocator::weightedPseudoInverse(ThrusterMask mask, PseudoInverse& p
     }
   }
   const Eigen::JacobiSVD<EffectivenessMatrix> svd(bs, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Vector6 sv = svd.singularValues();
+  const Vector6& sv = svd.singularValues();
   pinv.setZero();
   int r = 0;
   if (sv(0) > 0.0) {
