@@ -54,6 +54,8 @@ void readTuning(TomlReader& root, core::NnControllerParams& p) {
   t->readDouble("f_gain", p.f_gain, Presence::kRequired, NumberCheck::positive());
   t->readDouble("g_gain", p.g_gain, Presence::kRequired, NumberCheck::positive());
   t->readDouble("kappa", p.kappa, Presence::kRequired, NumberCheck::nonNegative());
+  t->readDouble("adaptation_hold_shortfall", p.adaptation_hold_shortfall, Presence::kOptional,
+                NumberCheck::nonNegative());
   t->finish();
 }
 

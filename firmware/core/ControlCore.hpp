@@ -33,6 +33,7 @@ struct CoreOutput {
   AllocationResult allocation{};          //!< thrust [N], command [-1, 1], achieved wrench
   std::uint32_t faults = kFaultNone;      //!< union of controller and allocator FaultFlags
   bool safe_state = false;                //!< true: commands forced to zero this tick (fault)
+  bool adaptation_held = false;           //!< true: the NN did not adapt this tick (anti-windup hold)
 };
 
 class ControlCore {
@@ -63,6 +64,7 @@ class ControlCore {
   NnController controller_{};
   ControlAllocator allocator_{};
   CoreOutput output_{};
+  bool adaptation_hold_ = false;  //!< the previous tick's allocation fell short: hold the weights this tick
 };
 
 }  // namespace auv::core

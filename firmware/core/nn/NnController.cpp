@@ -159,6 +159,12 @@ ControllerOutput NnController::step(const ReferenceSample& ref, const Measuremen
     return fault_output(kFaultNonFiniteOutput);  // weights not updated
   }
 
+  if (!adaptation_enabled_) {  // anti-windup hold (ControlCore): τ from the current weights, no update
+    out.w_norm = std::sqrt(w_sq_norm_);
+    out.v_norm = std::sqrt(v_sq_norm_);
+    return out;
+  }
+
   // ---- Tuning laws, forward Euler, both at the previous weights, written out of place ----
   const Scalar dt = params_.dt_s;
   const Scalar r_norm = r.norm();

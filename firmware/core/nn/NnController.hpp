@@ -66,6 +66,11 @@ class NnController {
   [[nodiscard]] ControllerOutput step(const ReferenceSample& ref, const Measurement& meas);
 
   /// Weights back to the seeded initial values of the current params. O(N_h·n̄ + N̄_h·m).
+  /// Anti-windup hold: while false, step() computes τ from the current weights but does not adapt them.
+  /// ControlCore clears it on a tick after the thrusters could not deliver the requested wrench. O(1).
+  void setAdaptationEnabled(bool enabled) { adaptation_enabled_ = enabled; }
+  [[nodiscard]] bool adaptationEnabled() const { return adaptation_enabled_; }
+
   void reset();
 
   [[nodiscard]] const NnWMatrix& w() const;  //!< current Ŵ (61×6). O(1).
@@ -81,6 +86,7 @@ class NnController {
   [[nodiscard]] static bool paramsValid(const NnControllerParams& params);
 
  private:
+  bool adaptation_enabled_ = true;
   /// Recompute the cached squared norms of the current weights. O(N_h·n̄).
   void refreshNorms();
 

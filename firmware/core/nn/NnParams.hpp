@@ -96,6 +96,12 @@ struct NnControllerParams {
   /// analysis of paper §4 holds for the normalised plant when S is a scalar multiple of I and, to first
   /// order in the off-diagonal inertia, for diagonal S. Every entry must be > 0.
   Vector6 inertia_scale = Vector6::Ones();
+  /// Anti-windup against actuator limits (ours; not in the paper): when the wrench the thrusters achieved on
+  /// the previous tick falls short of the requested one by more than this fraction, ‖τ_ach − τ‖/‖τ‖, the
+  /// next tick does not adapt the weights (τ is still computed). The tuning laws assume the plant receives τ;
+  /// under saturation the error they integrate is the actuator's, and the weights wind up (measured on the
+  /// NPS AUV with current and navigation noise, config/scenarios/RESULTS.md). 0 = off (the paper literally).
+  Scalar adaptation_hold_shortfall = 0.0;
 };
 
 }  // namespace auv::core
