@@ -292,7 +292,11 @@ TEST_P(SupervisorEStop, FaultsAndZeroesOnTheSameTick) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllStates, SupervisorEStop,
-                         ::testing::Values(From::kBoot, From::kDisarmed, From::kArmed, From::kFault));
+                         ::testing::Values(From::kBoot, From::kDisarmed, From::kArmed, From::kFault),
+                         [](const ::testing::TestParamInfo<From>& p) {
+                           constexpr const char* kNames[] = {"Boot", "Disarmed", "Armed", "Fault"};
+                           return kNames[static_cast<int>(p.param)];
+                         });
 
 TEST(Supervisor, StaleNavigationFaultsAfterExactlyTheBound) {
   Harness h;
