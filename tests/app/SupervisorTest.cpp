@@ -257,6 +257,20 @@ TEST(Supervisor, InformationalCoreFaultsDoNotFault) {
 // E-stop from every state: fault and zero on the very tick the command is read.
 enum class From { kBoot, kDisarmed, kArmed, kFault };
 
+const char* fromName(const ::testing::TestParamInfo<From>& info) {
+  switch (info.param) {
+    case From::kBoot:
+      return "Boot";
+    case From::kDisarmed:
+      return "Disarmed";
+    case From::kArmed:
+      return "Armed";
+    case From::kFault:
+      return "Fault";
+  }
+  return "Unknown";
+}
+
 class SupervisorEStop : public ::testing::TestWithParam<From> {};
 
 TEST_P(SupervisorEStop, FaultsAndZeroesOnTheSameTick) {
@@ -293,10 +307,7 @@ TEST_P(SupervisorEStop, FaultsAndZeroesOnTheSameTick) {
 
 INSTANTIATE_TEST_SUITE_P(AllStates, SupervisorEStop,
                          ::testing::Values(From::kBoot, From::kDisarmed, From::kArmed, From::kFault),
-                         [](const ::testing::TestParamInfo<From>& p) {
-                           constexpr const char* kNames[] = {"Boot", "Disarmed", "Armed", "Fault"};
-                           return kNames[static_cast<int>(p.param)];
-                         });
+                         fromName);
 
 TEST(Supervisor, StaleNavigationFaultsAfterExactlyTheBound) {
   Harness h;
