@@ -10,8 +10,9 @@ status=0
 # Standard headers that need no OS, no heap-by-design and no I/O. Anything else is rejected.
 allowed_std='array|cstdint|cstddef|cmath|limits|numbers|type_traits|algorithm|utility|bit|cstring|climits|cfloat|concepts|initializer_list|iterator|span|optional|tuple'
 
+# check_dir <dir> <allowed project prefixes> [extra allowed std headers for this dir only]
 check_dir() {
-  local dir=$1 allowed_project=$2
+  local dir=$1 allowed_project=$2 extra_std=${3:-}
   while IFS= read -r hit; do
     file=${hit%%:*}; rest=${hit#*:}; line=${rest%%:*}; text=${rest#*:}
     inc=$(sed -E 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*([<"])([^>"]+)[>"].*/\1\2/' <<<"$text")
@@ -20,6 +21,7 @@ check_dir() {
     if [[ $kind == '<' ]]; then
       [[ $name =~ ^Eigen/ ]] && ok=1
       [[ $name =~ ^($allowed_std)$ ]] && ok=1
+      [[ -n $extra_std && $name =~ ^($extra_std)$ ]] && ok=1
     else
       [[ $name =~ ^($allowed_project)/ ]] && ok=1
     fi
@@ -32,7 +34,8 @@ check_dir() {
 
 check_dir "$src/firmware/core" 'core'
 check_dir "$src/firmware/protocol" 'core|protocol|hal/CanFrame.hpp|hal'
-check_dir "$src/firmware/app" 'core|protocol|hal|app'
+# firmware/app may use <atomic> (lock-free telemetry hand-off, app/SpscRing.hpp); core and protocol may not.
+check_dir "$src/firmware/app" 'core|protocol|hal|app' 'atomic'
 
 # Link check: the core links Eigen only; private build-flag targets arrive as private:<name>.
 for lib in $core_libs; do
