@@ -66,6 +66,22 @@ TEST(OfflineClosedLoopTest, PaperScenarioNnBeatsPdInEveryDofWithBoundedSignals) 
   EXPECT_EQ(nn.cmd_rejects, 0U);
 }
 
+TEST(OfflineClosedLoopTest, TenMinutesWithCurrentAndNoiseShowNoGrowthOfErrorOrWeights) {
+  const Scenario sc = loadOrDie(kConfig + "/scenarios/npsauv_paper_current_noise.toml");
+  ASSERT_GE(sc.duration_s, 600.0);
+  ASSERT_TRUE(sc.current_enabled);
+  ASSERT_GT(sc.noise.eta_sigma.maxCoeff(), 0.0);
+  const OfflineRunResult nn = runOffline(sc, ControllerKind::kNn, "");
+  const OfflineRunResult pd = runOffline(sc, ControllerKind::kPd, "");
+  ASSERT_TRUE(nn.ok && pd.ok);
+  EXPECT_LE(nn.metrics.z_norm_max_second, 1.01 * nn.metrics.z_norm_max_first);
+  for (std::size_t k = 0; k < 6; ++k) {
+    EXPECT_LE(nn.metrics.rms_second[k], nn.metrics.rms_first[k]) << "DOF " << k;
+    EXPECT_LT(nn.metrics.rms_second[k], pd.metrics.rms_second[k]) << "DOF " << k;
+  }
+  EXPECT_EQ(nn.metrics.fault_ticks, 0U);
+}
+
 TEST(OfflineClosedLoopTest, ComputedTorqueWithTheExactModelTracksTightly) {
   Scenario sc = loadOrDie(kConfig + "/scenarios/npsauv_paper.toml");
   sc.duration_s = 60.0;
