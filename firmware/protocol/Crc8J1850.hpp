@@ -1,11 +1,14 @@
 // Crc8J1850.hpp — CRC-8/SAE-J1850, the checksum of AUTOSAR E2E profile 1, used by every frame in
 // config/can/auv.dbc. Parameters (SAE J1850; AUTOSAR SWS CRC Library §7.2.1): width 8, poly 0x1D,
 // init 0xFF, no reflection, xor-out 0xFF, check("123456789") = 0x4B.
-// Table-free bitwise form: 8 shifts per byte, no 256-byte table in flash, constexpr so tests can
-// evaluate it at compile time. Incremental (init/update/finish) so the Data ID bytes and the frame
+// The bitwise definition (8 shifts per byte) builds a 256-byte table at compile time; the byte update is one
+// lookup (an 8-bit non-reflected CRC: update(r, b) = table[r ^ b]). The bitwise form cost ~1 µs per tick of
+// the 1 kHz loop (a 64-byte NavState and a 24-byte ThrusterCmd, each encoded and decoded; PlantBench); the
+// table costs 256 bytes of flash. Everything stays constexpr so tests can evaluate it at compile time. Incremental (init/update/finish) so the Data ID bytes and the frame
 // payload can be fed without building a joined buffer.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -21,8 +24,8 @@ inline constexpr std::uint8_t kCrc8J1850XorOut = 0xFFU;
   return kCrc8J1850Init;
 }
 
-/// Feed one byte into the register (MSB first, no reflection). O(1): 8 iterations.
-[[nodiscard]] constexpr std::uint8_t crc8J1850Update(std::uint8_t reg, std::uint8_t byte) {
+/// Feed one byte into the register (MSB first, no reflection), bit by bit: the definition. O(1): 8 iterations.
+[[nodiscard]] constexpr std::uint8_t crc8J1850UpdateBitwise(std::uint8_t reg, std::uint8_t byte) {
   std::uint8_t r = static_cast<std::uint8_t>(reg ^ byte);
   for (int bit = 0; bit < 8; ++bit) {
     const bool msb = (r & 0x80U) != 0U;
@@ -32,6 +35,20 @@ inline constexpr std::uint8_t kCrc8J1850XorOut = 0xFFU;
     }
   }
   return r;
+}
+
+/// crc8J1850UpdateBitwise(0, i) for every byte value i, built at compile time.
+inline constexpr std::array<std::uint8_t, 256> kCrc8J1850Table = [] {
+  std::array<std::uint8_t, 256> t{};
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    t[i] = crc8J1850UpdateBitwise(0U, static_cast<std::uint8_t>(i));
+  }
+  return t;
+}();
+
+/// Feed one byte into the register. O(1): one table lookup, equal to crc8J1850UpdateBitwise.
+[[nodiscard]] constexpr std::uint8_t crc8J1850Update(std::uint8_t reg, std::uint8_t byte) {
+  return kCrc8J1850Table[static_cast<std::uint8_t>(reg ^ byte)];
 }
 
 /// Feed a byte range. O(len).

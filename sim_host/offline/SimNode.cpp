@@ -28,6 +28,9 @@ SimNode::SimNode(const Scenario& scenario, const PlantModel& plant, hal::CanPort
              scenario.command_timeout_s);
   ocean_.init(scenario.current);
   noise_.init(scenario.noise);
+  const SensorNoiseParams& n = scenario.noise;
+  noise_enabled_ = !(n.eta_sigma.isZero(0.0) && n.eta_bias.isZero(0.0) && n.nu_sigma.isZero(0.0) &&
+                     n.nu_bias.isZero(0.0));
 }
 
 void SimNode::publish(std::uint64_t tick) {
@@ -36,7 +39,12 @@ void SimNode::publish(std::uint64_t tick) {
     current_.ned_m_s = ocean_.sample(t);
     current_.mss = ocean_.mss();
   }
-  measurement_ = noise_.apply(eta_, nu_);
+  if (noise_enabled_) {
+    measurement_ = noise_.apply(eta_, nu_);
+  } else {  // bit-identical to apply() with zero σ and bias, without drawing 12 normals per tick
+    measurement_.eta = eta_;
+    measurement_.nu = nu_;
+  }
   protocol::NavStateMsg msg;
   msg.eta = measurement_.eta;
   msg.nu = measurement_.nu;

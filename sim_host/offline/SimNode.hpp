@@ -63,6 +63,7 @@ class SimNode {
   bool current_enabled_;
   OceanCurrent ocean_{};
   SensorNoise noise_{};
+  bool noise_enabled_ = false;  //!< any σ or bias non-zero
   protocol::RxChannel<protocol::ThrusterCmdCodec> cmd_rx_;
   protocol::AliveCounter nav_counter_{};
 

@@ -10,3 +10,8 @@ foreach(src IN LISTS _bench_sources)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
   target_link_libraries(${name} PRIVATE auv_core benchmark::benchmark auv_warnings)
 endforeach()
+# The plant and whole-tick benchmark needs the simulator and the offline runner.
+if(TARGET PlantBench)
+  target_link_libraries(PlantBench PRIVATE auv_offline_lib)
+  target_compile_definitions(PlantBench PRIVATE AUV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+endif()

@@ -32,6 +32,16 @@ TEST(Crc8J1850, PublishedCheckValue) {
   EXPECT_EQ(crc8J1850(std::span<const std::uint8_t>{}), 0x00U);  // init ^ xor-out
 }
 
+TEST(Crc8J1850, TableUpdateEqualsTheBitwiseDefinitionForEveryRegisterAndByte) {
+  for (unsigned reg = 0; reg < 256U; ++reg) {
+    for (unsigned byte = 0; byte < 256U; ++byte) {
+      const auto r = static_cast<std::uint8_t>(reg);
+      const auto b = static_cast<std::uint8_t>(byte);
+      ASSERT_EQ(crc8J1850Update(r, b), crc8J1850UpdateBitwise(r, b)) << reg << " " << byte;
+    }
+  }
+}
+
 TEST(E2e, CrcCoversDataIdAndEveryByteButTheCrc) {
   ThrusterCmdMsg m;
   m.command(2) = 0.5;
