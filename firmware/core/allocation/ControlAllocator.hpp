@@ -31,7 +31,7 @@ class ControlAllocator {
   /// One tick: bounded, no heap. Never exceeds [minThrust, maxThrust] nor the rate window.
   [[nodiscard]] AllocationResult allocate(const Vector6& tau_body);
 
-  /// Run-time failure handling: rebuilds the pseudo-inverse and null basis for the new enabled set in
+  /// Run-time failure handling: rebuilds the pseudo-inverse and null basis for the changed enabled set in
   /// fixed storage (no heap). A disabled thruster gets thrust 0 and command 0 at once (rate limit not
   /// applied to a failed unit) and restarts from 0 when re-enabled. Out-of-range index: ignored.
   void setThrusterEnabled(int index, bool enabled);

@@ -4,7 +4,7 @@
 // level_i(t) = offset_i + amplitude_i · s((t + phase_s_i) / period_i), with the unit wave
 //   s(c) = +1 for frac(c) ∈ [0, ½),  −1 for frac(c) ∈ [½, 1),   frac(c) = c − ⌊c⌋.
 // This is sign(sin(2π c)) everywhere except exactly on an edge, where sin = 0: there the wave already
-// takes its new value (right-continuous, as a zero-order hold sees it). So at t = 0 with zero phase the
+// takes its next value (right-continuous, as a zero-order hold sees it). So at t = 0 with zero phase the
 // level is offset + amplitude (sign(0) = +1 at the rising edge), and exactly at a falling edge it is
 // offset − amplitude. Using frac() instead of sin() also makes the edges land where they should in
 // floating point (sin(π) ≈ 1.2e-16 ≠ 0). Amplitude 0 gives the constant offset.
