@@ -113,7 +113,7 @@ const BadCase kCases[] = {
    "position_m = [-2.3, -0.40, 0.0]", "position_m = [-2.3, nan, 0.0]", "thruster[0].position_m[1]",
    "must be finite, got nan"},
   {"NegativeRateLimit", Loader::kThrusters, kNps, false,
-   "rate_limit_n_per_s = 16200.0", "rate_limit_n_per_s = -1.0", "thruster[0].rate_limit_n_per_s", "must be >= 0"},
+   "rate_limit_n_per_s = 64800.0", "rate_limit_n_per_s = -1.0", "thruster[0].rate_limit_n_per_s", "must be >= 0"},
   {"DuplicateName", Loader::kThrusters, kRov, false, "name = \"T2\"", "name = \"T1\"", "thruster[1].name",
    "duplicate thruster name \"T1\" (also thruster[0])"},
   {"UnknownThrusterKey", Loader::kThrusters, kRov, false,
