@@ -42,6 +42,13 @@ Matrix6J jacobian(const Vector6& eta) {
   return j;
 }
 
+Vector6 etaDot(const Vector6& eta, const Vector6& nu) {
+  Vector6 d;
+  d.head<3>().noalias() = rotationZyx(eta[kRoll], eta[kPitch], eta[kYaw]) * nu.head<3>();
+  d.tail<3>().noalias() = eulerRateTransform(eta[kRoll], eta[kPitch]) * nu.tail<3>();
+  return d;
+}
+
 Scalar wrapAngle(Scalar angle_rad) {
   constexpr Scalar kPi = std::numbers::pi_v<Scalar>;
   constexpr Scalar kTwoPi = 2.0 * kPi;

@@ -21,6 +21,10 @@ inline constexpr Scalar kMinCosPitch = 1e-6;
 /// J(η) with η = [x y z φ θ ψ] ([m], [rad]). O(1).
 [[nodiscard]] Matrix6J jacobian(const Vector6& eta);
 
+/// η̇ = J(η)ν by its two blocks (R·v, T·ω) without forming the 6×6 J: the simulator calls it four times per
+/// RK4 step. Equal to jacobian(eta) * nu up to round-off. O(1).
+[[nodiscard]] Vector6 etaDot(const Vector6& eta, const Vector6& nu);
+
 /// Wrap an angle to (−π, π]. Bounded: no loops. [rad]
 [[nodiscard]] Scalar wrapAngle(Scalar angle_rad);
 

@@ -115,7 +115,7 @@ Vector6 BlueRov2Heavy::nuDot(const Vector6& eta, const Vector6& nu, const Vector
 }
 
 Vector6 BlueRov2Heavy::etaDot(const Vector6& eta, const Vector6& nu) const {
-  return core::jacobian(eta) * nu;
+  return core::etaDot(eta, nu);
 }
 
 }  // namespace auv::sim

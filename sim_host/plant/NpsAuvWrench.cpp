@@ -28,7 +28,7 @@ Vector6 NpsAuvWrench::nuDot(const Vector6& eta, const Vector6& nu, const Vector6
 }
 
 Vector6 NpsAuvWrench::etaDot(const Vector6& eta, const Vector6& nu) const {
-  return core::jacobian(eta) * nu;
+  return core::etaDot(eta, nu);
 }
 
 State12 NpsAuvWrench::derivative(const State12& x, const Vector6& tau, const NpsCurrent& current) const {

@@ -53,6 +53,15 @@ TEST(KinematicsTest, JacobianIsBlockDiagonal) {
   EXPECT_DOUBLE_EQ(j(5, 4), std::sin(0.1) / std::cos(0.2));
 }
 
+TEST(KinematicsTest, EtaDotEqualsJacobianTimesNu) {
+  Vector6 eta;
+  eta << 1.0, -2.0, 3.0, 0.3, -0.7, 2.9;
+  Vector6 nu;
+  nu << 0.5, -0.2, 0.1, 0.03, -0.02, 0.07;
+  const Vector6 expected = jacobian(eta) * nu;
+  EXPECT_LT((etaDot(eta, nu) - expected).norm(), 1e-15 * (1.0 + expected.norm()));
+}
+
 TEST(KinematicsTest, EulerRateTransformStaysFiniteAtPitchSingularity) {
   const Matrix3 t = eulerRateTransform(0.1, kPi / 2.0);
   EXPECT_TRUE(t.allFinite());
