@@ -31,9 +31,12 @@ const CoreOutput& ControlCore::step(const Measurement& measurement, std::uint64_
 
   // Anti-windup (NnParams::adaptation_hold_shortfall): hold the weights next tick if the thrusters fell short.
   const Scalar hold = params_.controller.adaptation_hold_shortfall;
-  const Scalar requested = output_.control.tau_body.norm();
-  adaptation_hold_ = hold > 0.0 && requested > 0.0 &&
-                     (output_.allocation.achieved - output_.control.tau_body).norm() > hold * requested;
+  adaptation_hold_ = false;
+  if (hold > 0.0) {
+    const Scalar requested = output_.control.tau_body.norm();
+    adaptation_hold_ =
+        requested > 0.0 && (output_.allocation.achieved - output_.control.tau_body).norm() > hold * requested;
+  }
   output_.adaptation_held = !controller_.adaptationEnabled();
   return output_;
 }
