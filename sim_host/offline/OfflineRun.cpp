@@ -19,6 +19,16 @@ std::uint32_t rejects(const protocol::RxCounters& c) {
 }
 }  // namespace
 
+const core::CoreOutput* offlineTick(hal::InProcessBus& bus, SimNode& sim, app::ControllerNode& node,
+                                    std::uint64_t k, std::uint64_t now_ns) {
+  bus.setTimeNs(now_ns);
+  sim.publish(k);
+  const core::CoreOutput* out = node.service(now_ns);
+  sim.receive(k);
+  sim.advance(k);
+  return out;
+}
+
 OfflineRunResult runOffline(const Scenario& scenario, ControllerKind kind, const std::string& csv_path) {
   OfflineRunResult result;
   const std::unique_ptr<PlantModel> plant = scenario.vehicle == VehicleKind::kNpsAuv
@@ -68,11 +78,7 @@ OfflineRunResult runOffline(const Scenario& scenario, ControllerKind kind, const
   const auto start = std::chrono::steady_clock::now();
   for (std::uint64_t k = 0; k < ticks; ++k) {
     const auto now_ns = static_cast<std::uint64_t>(std::llround(static_cast<double>(k) * dt * 1e9));
-    bus.setTimeNs(now_ns);
-    sim.publish(k);
-    const core::CoreOutput* out = node.service(now_ns);
-    sim.receive(k);
-    sim.advance(k);
+    const core::CoreOutput* out = offlineTick(bus, sim, node, k, now_ns);
     rec.add(k, out != nullptr ? *out : idle, sim.eta(), sim.nu(), sim.thrusts());
   }
   const auto stop = std::chrono::steady_clock::now();

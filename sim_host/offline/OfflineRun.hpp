@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "app/ControllerNode.hpp"
+#include "hal/inproc/InProcessBus.hpp"
 #include "sim_host/offline/RunRecorder.hpp"
 #include "sim_host/offline/Scenario.hpp"
 
@@ -20,6 +22,14 @@ struct OfflineRunResult {
   std::uint32_t nav_rejects = 0U;  //!< NavState frames the controller rejected (must be 0 offline)
   std::uint32_t cmd_rejects = 0U;  //!< ThrusterCmd frames the simulator rejected (must be 0 offline)
 };
+
+class SimNode;
+
+/// One lock-step offline tick k at now_ns: SimNode.publish → bus → ControllerNode.service → bus →
+/// SimNode.receive → SimNode.advance. Returns the controller's output, or nullptr if the law did not run.
+/// The one definition of the tick order, shared by runOffline and the whole-tick benchmark. O(1).
+const core::CoreOutput* offlineTick(hal::InProcessBus& bus, SimNode& sim, app::ControllerNode& node,
+                                    std::uint64_t k, std::uint64_t now_ns);
 
 /// Runs `kind` on `scenario`; writes the CSV to csv_path unless it is empty.
 [[nodiscard]] OfflineRunResult runOffline(const Scenario& scenario, ControllerKind kind, const std::string& csv_path);

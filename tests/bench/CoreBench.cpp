@@ -31,8 +31,9 @@ CoreParams benchParams() {
   return p;
 }
 
-void BM_NnControllerStep(benchmark::State& state) {
+void controllerBench(benchmark::State& state, ControllerMode mode) {
   NnControllerParams p = benchParams().controller;
+  p.mode = mode;
   NnController c;
   c.init(p);
   ReferenceSample ref;
@@ -43,21 +44,9 @@ void BM_NnControllerStep(benchmark::State& state) {
     benchmark::DoNotOptimize(out.tau_body.data());
   }
 }
+void BM_NnControllerStep(benchmark::State& state) { controllerBench(state, ControllerMode::kNn); }
+void BM_NnControllerStepPdOnly(benchmark::State& state) { controllerBench(state, ControllerMode::kPd); }
 BENCHMARK(BM_NnControllerStep);
-
-void BM_NnControllerStepPdOnly(benchmark::State& state) {
-  NnControllerParams p = benchParams().controller;
-  p.mode = ControllerMode::kPd;
-  NnController c;
-  c.init(p);
-  ReferenceSample ref;
-  ref.eta_d << 1.0, 0.5, 0.2, 0.0, 0.0, 0.3;
-  std::uint64_t tick = 0;
-  for (auto _ : state) {
-    const ControllerOutput out = c.step(ref, measurementAt(tick++));
-    benchmark::DoNotOptimize(out.tau_body.data());
-  }
-}
 BENCHMARK(BM_NnControllerStepPdOnly);
 
 void allocationBench(benchmark::State& state, Scalar scale,

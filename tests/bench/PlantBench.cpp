@@ -8,6 +8,7 @@
 #include "app/ControllerNode.hpp"
 #include "hal/inproc/InProcessBus.hpp"
 #include "hal/inproc/InProcessPort.hpp"
+#include "sim_host/offline/OfflineRun.hpp"
 #include "sim_host/offline/Scenario.hpp"
 #include "sim_host/offline/SimNode.hpp"
 #include "sim_host/plant/Rk4.hpp"
@@ -83,11 +84,7 @@ void BM_OfflineTickNpsPaperNn(benchmark::State& state) {
   std::uint64_t k = 0;
   for (auto _ : state) {
     const std::uint64_t now_ns = k * 1'000'000U;
-    bus.setTimeNs(now_ns);
-    sim.publish(k);
-    const core::CoreOutput* out = node.service(now_ns);
-    sim.receive(k);
-    sim.advance(k);
+    const core::CoreOutput* out = offlineTick(bus, sim, node, k, now_ns);
     benchmark::DoNotOptimize(out);
     ++k;
   }
