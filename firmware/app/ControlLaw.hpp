@@ -19,6 +19,11 @@ class ControlLaw {
 
   /// One control period. Must be bounded, allocation-free and never return non-finite commands.
   [[nodiscard]] virtual const core::CoreOutput& step(const core::Measurement& measurement, std::uint64_t tick) = 0;
+
+  /// Start afresh at pose `eta` [m, rad] (called by the controller node when it arms): the reference rests
+  /// at eta and any adaptive state returns to its configured initial value. Allocation-free. False if the
+  /// law cannot run (it then stays unusable and the node faults).
+  [[nodiscard]] virtual bool reset(const core::Vector6& eta) = 0;
 };
 
 /// The firmware's law: the control core as configured (ControllerMode kNn or kPd).
@@ -26,8 +31,11 @@ class CoreControlLaw final : public ControlLaw {
  public:
   /// False if the core rejects the configuration (unusable thruster layout).
   [[nodiscard]] bool init(const core::CoreParams& params, const core::Vector6& initial_eta) {
-    return core_.init(params, initial_eta);
+    params_ = params;
+    return core_.init(params_, initial_eta);
   }
+  /// Re-initialises the core (reference at eta, weights from the configured seed). Fixed-size: no heap.
+  [[nodiscard]] bool reset(const core::Vector6& eta) override { return core_.init(params_, eta); }
   [[nodiscard]] const core::CoreOutput& step(const core::Measurement& measurement, std::uint64_t tick) override {
     return core_.step(measurement, tick);
   }
@@ -35,6 +43,7 @@ class CoreControlLaw final : public ControlLaw {
   [[nodiscard]] const core::ControlCore& core() const { return core_; }
 
  private:
+  core::CoreParams params_{};
   core::ControlCore core_{};
 };
 

@@ -1,55 +1,226 @@
 // ControllerNode.cpp — see ControllerNode.hpp.
+//
+// EscFeedback is decoded, validated and counted, and the newest message is kept for telemetry, but the node
+// does not yet act on its fault mask (taking a thruster out of the allocation on an ESC fault is a policy
+// decision — how many faulted reports, re-enable rules — left for its own change; the allocator already
+// supports run-time removal, ControlCore::setThrusterEnabled).
 #include "app/ControllerNode.hpp"
 
 namespace auv::app {
 
-const core::CoreOutput* ControllerNode::service(std::uint64_t now_ns) {
+namespace {
+
+protocol::RxCounters sum(const protocol::RxCounters& a, const protocol::RxCounters& b,
+                         const protocol::RxCounters& c) {
+  protocol::RxCounters s;
+  s.accepted = a.accepted + b.accepted + c.accepted;
+  s.bad_length = a.bad_length + b.bad_length + c.bad_length;
+  s.bad_crc = a.bad_crc + b.bad_crc + c.bad_crc;
+  s.counter_jump = a.counter_jump + b.counter_jump + c.counter_jump;
+  s.stale = a.stale + b.stale + c.stale;
+  s.out_of_range = a.out_of_range + b.out_of_range + c.out_of_range;
+  s.unknown_id = a.unknown_id + b.unknown_id + c.unknown_id;
+  return s;
+}
+
+}  // namespace
+
+ControllerNode::ControllerNode(hal::CanPort& port, ControlLaw& law, const ControllerNodeConfig& config)
+    : port_(&port),
+      law_(&law),
+      config_(config),
+      supervisor_(config.supervisor),
+      nav_rx_(config.supervisor.nav_timeout_ns),
+      // Operator commands are acted on when they arrive (command_new); the channel's timeout only bounds how
+      // long the latest one may be read back. An AUV does not need an operator link to keep running.
+      op_rx_(config.supervisor.nav_timeout_ns),
+      esc_rx_(config.esc_timeout_ns) {
+  if (config_.status_every == 0U) {
+    config_.status_every = 1U;
+  }
+}
+
+void ControllerNode::drain(std::uint64_t now_ns) {
+  nav_new_ = false;
+  nav_invalid_ = false;
+  op_new_ = false;
   hal::CanFrame frame{};
-  for (int i = 0; i < kMaxFramesPerService; ++i) {
+  int read = 0;
+  for (; read < kMaxFramesPerTick; ++read) {
     if (port_->receive(frame) != hal::IoResult::kOk) {
       break;
     }
-    if (frame.id == protocol::NavStateCodec::kId && !frame.extended) {
-      static_cast<void>(nav_rx_.onFrame(frame, now_ns));
-    } else {
+    if (frame.extended) {
       ++stats_.rx_unknown_id;
+      continue;
+    }
+    switch (frame.id) {
+      case protocol::NavStateCodec::kId: {
+        const protocol::RxResult r = nav_rx_.onFrame(frame, now_ns);
+        nav_new_ = nav_new_ || r == protocol::RxResult::kAccepted;
+        nav_invalid_ = nav_invalid_ || r == protocol::RxResult::kOutOfRange;
+        break;
+      }
+      case protocol::EStopArmCodec::kId: {
+        protocol::EStopArmMsg op{};
+        if (op_rx_.onFrame(frame, now_ns) == protocol::RxResult::kAccepted &&
+            op_rx_.latest(now_ns, op) == protocol::Freshness::kFresh) {
+          // Two commands in one iteration: the later one wins, except that an EStop is never overwritten.
+          if (!(op_new_ && op_command_ == protocol::OperatorCommand::kEStop)) {
+            op_command_ = op.command;
+          }
+          op_new_ = true;
+        }
+        break;
+      }
+      case protocol::EscFeedbackCodec::kId:
+        if (esc_rx_.onFrame(frame, now_ns) == protocol::RxResult::kAccepted) {
+          static_cast<void>(esc_rx_.latest(now_ns, esc_));
+        }
+        break;
+      default:
+        ++stats_.rx_unknown_id;
+        break;
+    }
+  }
+  if (read == kMaxFramesPerTick) {
+    ++stats_.rx_drain_limit;
+  }
+}
+
+const NodeTelemetry& ControllerNode::tick(std::uint64_t now_ns, const LoopTiming& timing) {
+  ++stats_.iterations;
+  drain(now_ns);
+
+  protocol::NavStateMsg nav{};
+  const bool fresh = nav_rx_.latest(now_ns, nav) == protocol::Freshness::kFresh;
+  const bool new_sample = fresh && nav_new_ && (!have_answered_ || nav.tick != last_answered_tick_);
+  const bool repeated_sample = fresh && nav_new_ && !new_sample;  // a resend of the sample last answered
+
+  SupervisorInput in;
+  in.now_ns = now_ns;
+  in.nav_fresh_valid = fresh && nav_new_;
+  in.nav_age_ns = nav_rx_.hasData() ? nav_rx_.ageNs(now_ns) : SupervisorInput::kNavNever;
+  in.nav_invalid = nav_invalid_;
+  in.command = op_command_;
+  in.command_new = op_new_;
+  in.last_step_faults = last_step_faults_;
+  in.last_step_output_finite = last_step_finite_;
+  in.last_step_ns = timing.last_iteration_done_ns;
+  const SupervisorDecision& decision = supervisor_.update(in);
+  if (decision.transitioned && decision.state == SupervisorState::kArmed) {
+    // Reset on the first step after arming, with that step's measurement: the Arm frame and the next sample
+    // may arrive in different iterations (SocketCAN) or in one (in-process bus) — both reset at the same pose.
+    reset_pending_ = true;
+  }
+
+  NodeTelemetry& t = telemetry_;
+  t.iteration = stats_.iterations;
+  t.now_ns = now_ns;
+  t.nav_new = nav_new_;
+  t.answered = false;
+  t.stepped = false;
+  t.state = decision.state;
+  if (fresh) {
+    t.nav_tick = nav.tick;
+    t.measurement.eta = nav.eta;
+    t.measurement.nu = nav.nu;
+  }
+
+  const bool may_step = decision.run_law && fresh && (config_.lock_step ? new_sample : true);
+  core::ThrusterVector command = core::ThrusterVector::Zero();
+  protocol::ThrusterReadiness readiness = protocol::ThrusterReadiness::kStandby;
+  if (may_step) {
+    if (reset_pending_) {
+      reset_pending_ = false;
+      ++stats_.resets;
+      law_tick_ = 0U;
+      if (!law_->reset(nav.eta)) {
+        last_step_faults_ = core::kFaultNoThrusters;  // fatal: the supervisor faults on the next iteration
+      }
+    }
+    const std::uint64_t law_tick = config_.lock_step ? static_cast<std::uint64_t>(nav.tick) : law_tick_;
+    ++law_tick_;
+    const core::CoreOutput& out = law_->step(t.measurement, law_tick);
+    ++stats_.steps;
+    t.stepped = true;
+    t.output = out;
+    last_step_faults_ = out.faults;
+    last_step_finite_ = out.allocation.command.allFinite();
+    readiness = Supervisor::gateCommand(decision, out.allocation.command, command);
+    if (out.safe_state) {
+      readiness = protocol::ThrusterReadiness::kStandby;
+      command.setZero();
     }
   }
 
-  protocol::NavStateMsg nav{};
-  const protocol::Freshness fresh = nav_rx_.latest(now_ns, nav);
-  if (fresh != protocol::Freshness::kFresh) {
-    ++stats_.standby_ticks;
-    sendCommands(core::ThrusterVector::Zero(), last_tick_, protocol::ThrusterReadiness::kStandby);
-    return nullptr;
+  if (config_.lock_step) {
+    if (new_sample) {
+      sendCommand(command, nav.tick, readiness);
+      have_answered_ = true;
+      last_answered_tick_ = nav.tick;
+      last_answer_ = command;
+      last_answer_readiness_ = readiness;
+      t.answered = true;
+      ++stats_.answers;
+    } else if (repeated_sample) {
+      // The peer did not see our answer and asked again: answer the same, never step twice for one sample.
+      command = decision.engage ? last_answer_ : core::ThrusterVector::Zero();
+      readiness = decision.engage ? last_answer_readiness_ : protocol::ThrusterReadiness::kStandby;
+      sendCommand(command, nav.tick, readiness);
+    } else if (!decision.engage) {
+      sendCommand(command, last_answered_tick_, readiness);  // keep the ESCs in Standby between samples
+    }
+  } else {
+    sendCommand(command, fresh ? nav.tick : last_answered_tick_, readiness);
+    if (fresh) {
+      last_answered_tick_ = nav.tick;
+      have_answered_ = true;
+      t.answered = nav_new_;
+      stats_.answers += nav_new_ ? 1U : 0U;
+    }
   }
-  if (have_tick_ && nav.tick == last_tick_) {
-    return nullptr;  // lock-step: this sample was already answered
-  }
-  have_tick_ = true;
-  last_tick_ = nav.tick;
+  t.command = command;
+  t.readiness = readiness;
+  t.status_flags = decision.fault_reasons | decision.core_faults | decision.conditions;
 
-  core::Measurement m;
-  m.eta = nav.eta;
-  m.nu = nav.nu;
-  const core::CoreOutput& out = law_->step(m, nav.tick);
-  ++stats_.steps;
-  sendCommands(out.allocation.command, nav.tick,
-               out.safe_state ? protocol::ThrusterReadiness::kStandby : protocol::ThrusterReadiness::kEngaged);
-  return &out;
+  if ((stats_.iterations - 1U) % config_.status_every == 0U) {
+    sendStatus(timing);
+  }
+  return t;
 }
 
-void ControllerNode::sendCommands(const core::ThrusterVector& command, std::uint32_t nav_tick,
-                                  protocol::ThrusterReadiness readiness) {
+void ControllerNode::sendCommand(const core::ThrusterVector& command, std::uint32_t nav_tick,
+                                 protocol::ThrusterReadiness readiness) {
   protocol::ThrusterCmdMsg msg;
   msg.command = command;
   msg.nav_tick = nav_tick;
   msg.readiness = readiness;
   hal::CanFrame frame{};
   if (protocol::ThrusterCmdCodec::encode(msg, cmd_counter_.next(), frame) == protocol::EncodeStatus::kNonFinite) {
-    return;  // cannot happen: the law never returns non-finite commands; nothing is sent rather than garbage
+    return;  // cannot happen (commands are gated finite); nothing is sent rather than garbage
   }
   static_cast<void>(hal::sendCounted(*port_, frame, stats_.tx));
+}
+
+void ControllerNode::sendStatus(const LoopTiming& timing) {
+  const SupervisorDecision& d = supervisor_.decision();
+  protocol::ControllerStatusMsg msg;
+  msg.state = d.state;
+  msg.fault_flags = d.fault_reasons | d.core_faults | d.conditions;
+  msg.overrun_count = timing.overruns;
+  msg.worst_step_us = timing.worst_step_us;
+  msg.tick = static_cast<std::uint32_t>(stats_.iterations);
+  protocol::RxCounters all = sum(nav_rx_.counters(), op_rx_.counters(), esc_rx_.counters());
+  all.unknown_id += stats_.rx_unknown_id;
+  msg.rx = protocol::summarize(all);
+  hal::CanFrame frame{};
+  if (protocol::ControllerStatusCodec::encode(msg, status_counter_.next(), frame) == protocol::EncodeStatus::kNonFinite) {
+    return;
+  }
+  if (hal::sendCounted(*port_, frame, stats_.tx) == hal::IoResult::kOk) {
+    ++stats_.status_sent;
+  }
 }
 
 }  // namespace auv::app

@@ -1,55 +1,131 @@
-// ControllerNode.hpp — the controller side of one tick on the bus: receive → validate/decode NavState →
-// control law → encode ThrusterCmd → send (STYLE: data flows one way). OS-free: the port, the time and
-// the law are passed in, so the same code runs in the offline runner (in-process bus), in auv_fw (SocketCAN)
-// and in tests.
+// ControllerNode.hpp — the controller side of one loop iteration on the bus (SPEC §5), the same code in auv_fw
+// (SocketCAN), the offline runner (in-process bus) and the tests. Data flows one way:
+//   drain port → validate/decode (NavState, EStopArm, EscFeedback) → Supervisor::update → law step (armed
+//   only) → gate → encode ThrusterCmd → send → every status_every-th iteration ControllerStatus → send.
+// OS-free: the port, the time and the law are passed in; no heap, no exceptions, bounded loops.
 //
-// Lock-step rule: one law step per NEW navigation sample (its tick differs from the last one used). Stale
-// or missing navigation → commands are zero and Readiness = Standby (ESCs output nothing).
+// Timing modes (ControllerNodeConfig::lock_step):
+//   lock-step     the law steps once per NEW navigation sample (its tick differs from the last one answered)
+//                 and the law's tick is the sample's tick, so a run is reproducible bit for bit whatever the
+//                 wall-clock timing. Every new sample is answered by exactly one ThrusterCmd carrying its
+//                 NavTick (Engaged when armed, else Standby zeros): the simulator waits for that answer.
+//                 An iteration without a new sample sends nothing while armed, Standby zeros otherwise.
+//   free-running  the caller runs one iteration per 1 kHz period; the law steps every iteration with the
+//                 newest fresh sample (zero-order hold of the navigation), the law's tick is the iteration
+//                 count, and a ThrusterCmd goes out every iteration.
+// Arming: on the transition into armed the law is reset at the measured pose (ControlLaw::reset): the
+// reference starts where the vehicle is and the NN weights start from their configured initial values, so
+// every armed period starts bumpless and the same way (a re-arm after a fault does not inherit weights that
+// were adapting while the fault developed).
 #pragma once
 
 #include <cstdint>
 
 #include "app/ControlLaw.hpp"
+#include "app/Supervisor.hpp"
 #include "hal/CanPort.hpp"
 #include "protocol/AliveCounter.hpp"
+#include "protocol/ControllerStatusCodec.hpp"
+#include "protocol/EStopArmCodec.hpp"
+#include "protocol/EscFeedbackCodec.hpp"
 #include "protocol/NavStateCodec.hpp"
 #include "protocol/RxChannel.hpp"
 #include "protocol/ThrusterCmdCodec.hpp"
 
 namespace auv::app {
 
+struct ControllerNodeConfig {
+  SupervisorConfig supervisor{};  //!< supervisor.nav_timeout_ns is also the NavState channel's stale timeout
+  bool lock_step = true;          //!< see the file comment
+  std::uint32_t status_every = 10U;  //!< ControllerStatus every N iterations (10 → 100 Hz at 1 kHz); ≥ 1
+  std::uint64_t esc_timeout_ns = 50'000'000U;  //!< EscFeedback older than this is stale [ns] (README: 50 ms)
+};
+
+/// Loop timing the caller measured (auv_fw's loop; zeros offline). Reported in ControllerStatus.
+struct LoopTiming {
+  std::uint32_t overruns = 0U;       //!< periods skipped since start
+  std::uint32_t worst_step_us = 0U;  //!< longest read→step→write so far [µs]
+  /// Monotonic time the previous iteration completed [ns] (SupervisorInput::kNoStepYet before the first).
+  std::uint64_t last_iteration_done_ns = SupervisorInput::kNoStepYet;
+};
+
+/// One iteration's record for telemetry (a POD: copied into the lock-free ring by auv_fw).
+struct NodeTelemetry {
+  std::uint64_t iteration = 0U;     //!< tick() calls so far, this one included
+  std::uint64_t now_ns = 0U;        //!< time passed to tick() [ns]
+  std::uint32_t nav_tick = 0U;      //!< NavState.Tick used (or answered) this iteration
+  bool nav_new = false;             //!< a new valid navigation sample arrived this iteration
+  bool answered = false;            //!< a ThrusterCmd answering nav_tick was sent (lock-step handshake)
+  bool stepped = false;             //!< the law ran this iteration; `output` is this iteration's
+  SupervisorState state = SupervisorState::kBoot;
+  protocol::ThrusterReadiness readiness = protocol::ThrusterReadiness::kStandby;
+  std::uint32_t status_flags = 0U;  //!< ControllerStatus.FaultFlags: core faults | supervisor reasons
+  core::Measurement measurement{};  //!< the navigation sample used (η̃, ν̃)
+  core::CoreOutput output{};        //!< the law's output when stepped (zero-initialised otherwise)
+  core::ThrusterVector command = core::ThrusterVector::Zero();  //!< what was sent (after gating) [-1, 1]
+};
+
 struct ControllerNodeStats {
+  std::uint64_t iterations = 0U;       //!< tick() calls
   std::uint64_t steps = 0U;            //!< law steps taken
-  std::uint64_t standby_ticks = 0U;    //!< service() calls that sent zero commands (no fresh navigation)
-  hal::TxCounters tx{};                //!< ThrusterCmd sends that were dropped (queue full) or refused
-  std::uint32_t rx_unknown_id = 0U;    //!< frames on the port that are not NavState
+  std::uint64_t answers = 0U;          //!< new navigation samples answered with a ThrusterCmd
+  std::uint64_t resets = 0U;           //!< law resets (one per arming)
+  std::uint32_t status_sent = 0U;      //!< ControllerStatus frames handed to the port
+  hal::TxCounters tx{};                //!< sends that were dropped (queue full) or refused (link down)
+  std::uint32_t rx_unknown_id = 0U;    //!< frames that are none of ours (also in status rx summary)
+  std::uint32_t rx_drain_limit = 0U;   //!< iterations that stopped reading at kMaxFramesPerTick
 };
 
 class ControllerNode {
  public:
-  /// nav_timeout_ns: navigation older than this is stale [ns]. Neither reference may dangle.
-  ControllerNode(hal::CanPort& port, ControlLaw& law, std::uint64_t nav_timeout_ns)
-      : port_(&port), law_(&law), nav_rx_(nav_timeout_ns) {}
+  /// Neither reference may dangle. An invalid supervisor config leaves the node in a permanent fault.
+  ControllerNode(hal::CanPort& port, ControlLaw& law, const ControllerNodeConfig& config);
 
-  /// Drain the port (at most kMaxFramesPerService frames), then step the law if a new, fresh navigation
-  /// sample arrived and send the commands; otherwise send Standby zeros. Returns the law's output of this
-  /// call, or nullptr when the law did not run. O(frames).
-  const core::CoreOutput* service(std::uint64_t now_ns);
+  /// One loop iteration at monotonic time now_ns (see the file comment). O(frames + kMaxThrusters).
+  const NodeTelemetry& tick(std::uint64_t now_ns, const LoopTiming& timing);
 
+  [[nodiscard]] const NodeTelemetry& last() const { return telemetry_; }
+  [[nodiscard]] const Supervisor& supervisor() const { return supervisor_; }
   [[nodiscard]] const protocol::RxCounters& navCounters() const { return nav_rx_.counters(); }
+  [[nodiscard]] const protocol::RxCounters& operatorCounters() const { return op_rx_.counters(); }
+  [[nodiscard]] const protocol::RxCounters& escCounters() const { return esc_rx_.counters(); }
   [[nodiscard]] const ControllerNodeStats& stats() const { return stats_; }
+  /// The newest EscFeedback (zero until one arrived). Reported, not acted on (see ControllerNode.cpp).
+  [[nodiscard]] const protocol::EscFeedbackMsg& escFeedback() const { return esc_; }
 
-  static constexpr int kMaxFramesPerService = 64;  //!< bound of the receive loop per tick
+  static constexpr int kMaxFramesPerTick = 64;  //!< bound of the receive loop per iteration
 
  private:
-  void sendCommands(const core::ThrusterVector& command, std::uint32_t nav_tick, protocol::ThrusterReadiness r);
+  void drain(std::uint64_t now_ns);
+  void sendCommand(const core::ThrusterVector& command, std::uint32_t nav_tick, protocol::ThrusterReadiness r);
+  void sendStatus(const LoopTiming& timing);
 
   hal::CanPort* port_;
   ControlLaw* law_;
+  ControllerNodeConfig config_;
+  Supervisor supervisor_;
   protocol::RxChannel<protocol::NavStateCodec> nav_rx_;
+  protocol::RxChannel<protocol::EStopArmCodec> op_rx_;
+  protocol::RxChannel<protocol::EscFeedbackCodec> esc_rx_;
   protocol::AliveCounter cmd_counter_{};
-  bool have_tick_ = false;
-  std::uint32_t last_tick_ = 0U;
+  protocol::AliveCounter status_counter_{};
+  protocol::EscFeedbackMsg esc_{};
+
+  // Per-iteration receive results (drain → supervisor).
+  bool nav_new_ = false;
+  bool nav_invalid_ = false;
+  bool op_new_ = false;
+  protocol::OperatorCommand op_command_ = protocol::OperatorCommand::kDisarm;
+
+  bool have_answered_ = false;
+  std::uint32_t last_answered_tick_ = 0U;
+  core::ThrusterVector last_answer_ = core::ThrusterVector::Zero();  //!< for a repeated sample
+  protocol::ThrusterReadiness last_answer_readiness_ = protocol::ThrusterReadiness::kStandby;
+  bool reset_pending_ = false;  //!< armed: reset the law at the next step's measurement
+  std::uint64_t law_tick_ = 0U;
+  std::uint32_t last_step_faults_ = core::kFaultNone;
+  bool last_step_finite_ = true;
+  NodeTelemetry telemetry_{};
   ControllerNodeStats stats_{};
 };
 

@@ -6,4 +6,4 @@ find_package(tomlplusplus REQUIRED)
 auv_glob_library(auv_config
   SOURCE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
   INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/..
-  PUBLIC_LIBS auv_core tomlplusplus::tomlplusplus)
+  PUBLIC_LIBS auv_core auv_app tomlplusplus::tomlplusplus)
