@@ -84,6 +84,9 @@ class ControllerNode {
   /// One loop iteration at monotonic time now_ns (see the file comment). O(frames + kMaxThrusters).
   const NodeTelemetry& tick(std::uint64_t now_ns, const LoopTiming& timing);
 
+  /// Send Standby zeros once (the loop's last act when it stops). O(1).
+  void sendStandby() { sendCommand(core::ThrusterVector::Zero(), last_answered_tick_, protocol::ThrusterReadiness::kStandby); }
+
   [[nodiscard]] const NodeTelemetry& last() const { return telemetry_; }
   [[nodiscard]] const Supervisor& supervisor() const { return supervisor_; }
   [[nodiscard]] const protocol::RxCounters& navCounters() const { return nav_rx_.counters(); }

@@ -1,0 +1,28 @@
+// RunSummary.hpp — what auv_fw reports when it stops: a `key=value` file (one per line, machine-readable
+// for the HIL tests; keys in tests/hil/README.md) and the same figures as one line on stderr. Written from
+// the main thread after the loop thread was joined.
+#pragma once
+
+#include <string>
+
+#include "app/ControllerNode.hpp"
+#include "hal/CanPort.hpp"
+#include "runtime/FirmwareLoop.hpp"
+
+namespace auv::runtime {
+
+struct RunSummaryInput {
+  const app::ControllerNode* node = nullptr;
+  const LoopStats* loop = nullptr;
+  hal::CanPortStatus port{};
+  bool lock_step = false;
+  std::uint64_t telemetry_rows = 0U;
+};
+
+/// The summary as text (key=value lines). O(keys).
+[[nodiscard]] std::string formatSummary(const RunSummaryInput& in);
+
+/// Name of a supervisor state as used in the summary ("boot", "disarmed", "armed", "fault").
+[[nodiscard]] const char* stateName(app::SupervisorState s);
+
+}  // namespace auv::runtime

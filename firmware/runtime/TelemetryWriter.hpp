@@ -1,0 +1,39 @@
+// TelemetryWriter.hpp — the non-real-time side of telemetry (SPEC §5): a normal-priority thread that drains
+// the loop's lock-free ring every 10 ms and writes the rows to the telemetry CSV. The loop never waits for
+// it; if it falls behind, the ring refuses rows and the loop counts them.
+#pragma once
+
+#include <atomic>
+#include <string>
+#include <thread>
+
+#include "runtime/FirmwareLoop.hpp"
+#include "telemetry/TelemetryCsv.hpp"
+
+namespace auv::runtime {
+
+class TelemetryWriter {
+ public:
+  /// Opens the CSV (check ok()); the thread starts with start().
+  TelemetryWriter(TelemetryRing& ring, const std::string& path, int thruster_count, double dt_s,
+                  std::uint32_t every, bool lock_step);
+  ~TelemetryWriter();
+  TelemetryWriter(const TelemetryWriter&) = delete;
+  TelemetryWriter& operator=(const TelemetryWriter&) = delete;
+
+  [[nodiscard]] bool ok() const { return csv_.ok(); }
+  void start();
+  /// Drains what is left, closes the file and joins. Returns false on a write error.
+  bool finish();
+  [[nodiscard]] std::uint64_t rows() const { return csv_.rows(); }
+
+ private:
+  void drain();
+
+  TelemetryRing* ring_;
+  telemetry::TelemetryCsv csv_;
+  std::atomic<bool> done_{false};
+  std::thread thread_;
+};
+
+}  // namespace auv::runtime

@@ -1,0 +1,204 @@
+// auv_fw.cpp — the firmware executable (SPEC §5): reads the firmware config, opens the CAN port, sets up the
+// real-time loop thread and runs the controller node at 1 kHz (free-running) or once per navigation frame
+// (lock-step) until SIGINT/SIGTERM or --duration-s; then sends Standby zeros and reports.
+// Exit status: 0 clean stop; 1 bad configuration (nothing started, no CAN traffic); 2 start-up failure.
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <csignal>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "app/ControlLaw.hpp"
+#include "app/ControllerNode.hpp"
+#include "config/FirmwareConfig.hpp"
+#include "hal/linux/MonotonicClock.hpp"
+#include "hal/linux/RealtimeSetup.hpp"
+#include "hal/linux/SocketCanPort.hpp"
+#include "protocol/EStopArmCodec.hpp"
+#include "protocol/EscFeedbackCodec.hpp"
+#include "protocol/NavStateCodec.hpp"
+#include "runtime/FirmwareLoop.hpp"
+#include "runtime/RunSummary.hpp"
+#include "runtime/TelemetryWriter.hpp"
+
+namespace {
+
+namespace lb = auv::hal::linux_backend;
+
+std::atomic<bool> g_stop{false};  // set by SIGINT/SIGTERM; read by the loop (lock-free, async-signal-safe)
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+extern "C" void onSignal(int /*sig*/) { g_stop.store(true, std::memory_order_relaxed); }
+
+struct LoopContext {
+  auv::runtime::FirmwareLoop* loop = nullptr;
+};
+
+void* loopEntry(void* arg) {
+  auto* ctx = static_cast<LoopContext*>(arg);
+  ctx->loop->run(g_stop);
+  return nullptr;
+}
+
+// Static storage: 4096 rows (~1.5 MB) exist before mlockall and are never allocated in the loop.
+auv::runtime::TelemetryRing g_ring;
+
+void warn(const char* what, const lb::RealtimeStepResult& r) {
+  if (!r.ok) {
+    std::cerr << "warning: " << what << ": " << r.text() << "\n";
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"auv_fw: the AUV controller firmware (NN trajectory tracking, CAN FD via SocketCAN)"};
+  std::string config_path;
+  std::string interface;
+  std::string timing_name;
+  std::string telemetry_path;
+  std::string summary_path;
+  double duration_s = 0.0;
+  bool no_rt = false;
+  app.add_option("-c,--config", config_path, "firmware TOML (config/firmware/*.toml)")->required();
+  app.add_option("-i,--interface", interface, "CAN interface (overrides [can] interface)");
+  app.add_option("--timing", timing_name, "loop timing (overrides [loop] timing)")
+      ->check(CLI::IsMember({"free_running", "lock_step"}));
+  app.add_option("--telemetry", telemetry_path, "write the telemetry CSV here");
+  app.add_option("--summary", summary_path, "write the key=value run summary here on exit");
+  app.add_option("--duration-s", duration_s, "stop after this wall-clock time [s]")->check(CLI::PositiveNumber);
+  app.add_flag("--no-rt", no_rt, "do not ask for mlockall, SCHED_FIFO or CPU affinity");
+  CLI11_PARSE(app, argc, argv);
+
+  // 1. Configuration: every error, then nothing starts.
+  auv::config::Loaded<auv::config::FirmwareConfig> loaded = auv::config::loadFirmware(config_path);
+  if (!loaded.ok()) {
+    for (const auv::config::ConfigError& e : loaded.errors) {
+      std::cerr << "error: " << e.message() << "\n";
+    }
+    std::cerr << "auv_fw: configuration rejected, nothing was started\n";
+    return 1;
+  }
+  auv::config::FirmwareConfig fw = std::move(*loaded.value);
+  if (!interface.empty()) {
+    fw.can_interface = interface;
+  }
+  if (!timing_name.empty()) {
+    fw.timing = timing_name == "lock_step" ? auv::config::LoopTiming::kLockStep : auv::config::LoopTiming::kFreeRunning;
+  }
+  const bool lock_step = fw.timing == auv::config::LoopTiming::kLockStep;
+
+  auto law = std::make_unique<auv::app::CoreControlLaw>();
+  if (!law->init(fw.core, fw.initial_eta)) {
+    std::cerr << "error: " << fw.thrusters_file << ": thruster: layout rejected by the allocator (rank < 6)\n"
+              << "auv_fw: configuration rejected, nothing was started\n";
+    return 1;
+  }
+
+  // 2. CAN port: our three receive IDs only (the kernel filters everything else).
+  const std::array<lb::CanIdFilter, 3> filters{{{auv::protocol::NavStateCodec::kId, 0x7FFU, false},
+                                                {auv::protocol::EStopArmCodec::kId, 0x7FFU, false},
+                                                {auv::protocol::EscFeedbackCodec::kId, 0x7FFU, false}}};
+  lb::SocketCanConfig can_cfg;
+  can_cfg.interface_name = fw.can_interface;
+  can_cfg.filters = filters;
+  auto port = std::make_unique<lb::SocketCanPort>(can_cfg);
+  const lb::SocketCanOpenResult opened = port->open();
+  if (!opened.ok()) {
+    if (opened.error == lb::SocketCanOpenError::kNoCanSupport || opened.error == lb::SocketCanOpenError::kInvalidName ||
+        opened.error == lb::SocketCanOpenError::kTooManyFilters) {
+      std::cerr << "auv_fw: CAN " << fw.can_interface << ": " << lb::toString(opened.error) << "\n";
+      return 2;
+    }
+    // Down or not there yet (adapter plugged later, interface brought up later): the loop keeps trying.
+    std::cerr << "warning: CAN " << fw.can_interface << ": " << lb::toString(opened.error)
+              << "; retrying every 100 ms (zero thrust until navigation arrives)\n";
+  }
+
+  auto clock = std::make_unique<lb::MonotonicClock>();
+  auto node = std::make_unique<auv::app::ControllerNode>(*port, *law, fw.nodeConfig(fw.timing));
+
+  std::unique_ptr<auv::runtime::TelemetryWriter> writer;
+  if (!telemetry_path.empty()) {
+    writer = std::make_unique<auv::runtime::TelemetryWriter>(g_ring, telemetry_path, fw.core.thrusters.count,
+                                                             fw.periodS(), fw.telemetry_every, lock_step);
+    if (!writer->ok()) {
+      std::cerr << "auv_fw: cannot write " << telemetry_path << "\n";
+      return 2;
+    }
+  }
+
+  auv::runtime::LoopOptions opt;
+  opt.lock_step = lock_step;
+  opt.period_ns = static_cast<std::uint64_t>(std::llround(fw.periodS() * 1e9));
+  opt.poll_ns = static_cast<std::uint64_t>(std::llround(fw.lock_step_poll_s * 1e9));
+  opt.telemetry_every = fw.telemetry_every;
+  if (duration_s > 0.0) {
+    opt.end_ns = clock->nowNs() + static_cast<std::uint64_t>(std::llround(duration_s * 1e9));
+  }
+  auv::runtime::FirmwareLoop loop(*port, *clock, *node, writer ? &g_ring : nullptr, opt);
+
+  // 3. Signals, then the real-time set-up (each step degrades with one warning).
+  struct sigaction sa {};
+  sa.sa_handler = onSignal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+
+  lb::RealtimeThreadOptions rt;
+  if (no_rt) {
+    rt.fifo_priority = 0;
+    rt.cpu = -1;
+  } else {
+    warn("mlockall", lb::RealtimeSetup::lockMemory());
+    rt.fifo_priority = fw.fifo_priority;
+    rt.cpu = fw.cpu;
+  }
+  if (writer) {
+    writer->start();
+  }
+  LoopContext ctx{&loop};
+  const lb::RealtimeThreadStart started = lb::RealtimeSetup::startThread(rt, loopEntry, &ctx);
+  if (!started.started) {
+    std::cerr << "auv_fw: cannot start the loop thread: " << started.creation.text() << "\n";
+    return 2;
+  }
+  if (rt.fifo_priority > 0) {
+    warn("SCHED_FIFO", started.scheduling);
+  }
+  if (rt.cpu >= 0) {
+    warn("CPU affinity", started.affinity);
+  }
+  std::cerr << "auv_fw: " << fw.name << " on " << fw.can_interface << ", "
+            << (lock_step ? "lock-step" : "free-running 1 kHz") << "\n";
+
+  static_cast<void>(lb::RealtimeSetup::joinThread(started.thread));
+  const bool telemetry_ok = writer ? writer->finish() : true;
+
+  // 4. Report.
+  auv::runtime::RunSummaryInput in;
+  in.node = node.get();
+  in.loop = &loop.stats();
+  in.port = port->status();
+  in.lock_step = lock_step;
+  in.telemetry_rows = writer ? writer->rows() : 0U;
+  const std::string summary = auv::runtime::formatSummary(in);
+  if (!summary_path.empty()) {
+    std::ofstream(summary_path) << summary;
+  }
+  std::istringstream lines(summary);
+  std::string line;
+  std::cerr << "auv_fw: stopped:";
+  while (std::getline(lines, line)) {
+    std::cerr << " " << line;
+  }
+  std::cerr << "\n";
+  if (!telemetry_ok) {
+    std::cerr << "auv_fw: telemetry CSV write error\n";
+    return 2;
+  }
+  return 0;
+}
