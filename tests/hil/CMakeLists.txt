@@ -28,3 +28,21 @@ endforeach()
 add_test(NAME hil.vcan-run.selftest
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vcan-run-selftest ${AUV_VCAN_RUN})
 set_tests_properties(hil.vcan-run.selftest PROPERTIES LABELS hil TIMEOUT 300)
+
+# ---------------------------------------------------------------------------------------------------------
+# Issue 4 acceptance over vcan: the HIL test groups (tests/hil/hil_*.py, Python 3 stdlib). Each script runs
+# its host part (e.g. auv_offline), then its CAN part through vcan-run (one boot per group), then its checks.
+# Work files (logs, CSVs, summaries) stay in <build>/tests/hil/work/<group> for inspection.
+find_program(AUV_PYTHON3 NAMES python3 PATHS /usr/bin REQUIRED)
+add_subdirectory(${PROJECT_SOURCE_DIR}/tests/tools/alloc_count ${CMAKE_CURRENT_BINARY_DIR}/alloc_count)
+
+# The decoder written from the DBC alone: its self-check (CRC check value, round trips, the README table).
+add_test(NAME hil.dbc.selftest
+  COMMAND ${AUV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/dbc.py ${PROJECT_SOURCE_DIR}/config/can/auv.dbc)
+set_tests_properties(hil.dbc.selftest PROPERTIES LABELS "hil;unit" TIMEOUT 60)
+
+# Positive control of the allocation counter (no CAN needed: runs on the host).
+add_test(NAME hil.alloc_count.control
+  COMMAND ${AUV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/alloc_control.py
+          $<TARGET_FILE:auv_alloc_count> $<TARGET_FILE:AllocCountControl>)
+set_tests_properties(hil.alloc_count.control PROPERTIES LABELS "hil;unit" TIMEOUT 60)
