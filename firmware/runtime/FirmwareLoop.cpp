@@ -42,8 +42,11 @@ void FirmwareLoop::iterate(std::uint64_t now_ns) {
   const bool up = port_->poll(now_ns);
   if (link_was_up_ && !up) {
     ++stats_.link_down_events;
+    link_down_pub_.store(stats_.link_down_events, std::memory_order_relaxed);
   }
   link_was_up_ = up;
+  link_up_pub_.store(up, std::memory_order_relaxed);
+  state_pub_.store(static_cast<std::uint8_t>(t.state), std::memory_order_relaxed);
   if (ring_ != nullptr && telemetry::TelemetryRecord::selects(t, options_.telemetry_every, options_.lock_step)) {
     if (ring_->tryPush(telemetry::TelemetryRecord::fromNode(t, options_.lock_step))) {
       ++stats_.telemetry_pushed;
@@ -99,6 +102,7 @@ void FirmwareLoop::run(const std::atomic<bool>& stop) {
   }
   node_->sendStandby();
   static_cast<void>(pthread_setname_np(pthread_self(), "auv_fw_exit"));
+  finished_.store(true, std::memory_order_release);
 }
 
 }  // namespace auv::runtime

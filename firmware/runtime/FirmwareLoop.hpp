@@ -58,6 +58,13 @@ class FirmwareLoop {
   /// Read after the loop thread was joined.
   [[nodiscard]] const LoopStats& stats() const { return stats_; }
 
+  /// Published by the loop for a non-real-time observer (any thread, lock-free): link state, link-down
+  /// events, supervisor state (wire value) and whether run() has returned.
+  [[nodiscard]] bool linkUp() const { return link_up_pub_.load(std::memory_order_relaxed); }
+  [[nodiscard]] std::uint32_t linkDownEvents() const { return link_down_pub_.load(std::memory_order_relaxed); }
+  [[nodiscard]] std::uint8_t state() const { return state_pub_.load(std::memory_order_relaxed); }
+  [[nodiscard]] bool finished() const { return finished_.load(std::memory_order_acquire); }
+
  private:
   void iterate(std::uint64_t now_ns);
 
@@ -69,6 +76,10 @@ class FirmwareLoop {
   app::LoopTiming timing_{};
   bool link_was_up_ = false;
   LoopStats stats_{};
+  std::atomic<bool> link_up_pub_{false};
+  std::atomic<std::uint32_t> link_down_pub_{0U};
+  std::atomic<std::uint8_t> state_pub_{0U};
+  std::atomic<bool> finished_{false};
 };
 
 }  // namespace auv::runtime

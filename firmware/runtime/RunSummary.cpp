@@ -55,6 +55,8 @@ std::string formatSummary(const RunSummaryInput& in) {
     << "link_up=" << (in.port.link_up ? 1 : 0) << "\n"
     << "link_down_events=" << l.link_down_events << "\n"
     << "reconnects=" << in.port.reconnects << "\n"
+    << "reconnect_attempts=" << in.reconnect_attempts << "\n"
+    << "last_open_error=" << in.last_open_error << "\n"
     << "bus_off=" << (in.port.bus_off ? 1 : 0) << "\n"
     << "error_frames=" << in.port.error_frames << "\n"
     << "faults=" << sc.faults << "\n"

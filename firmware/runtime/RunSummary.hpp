@@ -15,6 +15,8 @@ struct RunSummaryInput {
   const app::ControllerNode* node = nullptr;
   const LoopStats* loop = nullptr;
   hal::CanPortStatus port{};
+  std::uint32_t reconnect_attempts = 0U;
+  const char* last_open_error = "none";
   bool lock_step = false;
   std::uint64_t telemetry_rows = 0U;
 };

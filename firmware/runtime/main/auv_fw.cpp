@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 
 #include <atomic>
+#include <chrono>
+#include <thread>
 #include <csignal>
 #include <fstream>
 #include <iostream>
@@ -175,6 +177,24 @@ int main(int argc, char** argv) {
   std::cerr << "auv_fw: " << fw.name << " on " << fw.can_interface << ", "
             << (lock_step ? "lock-step" : "free-running 1 kHz") << "\n";
 
+  // The main thread is the loop's non-real-time observer: it reports link and state changes (the loop itself
+  // never logs) until the loop returns.
+  bool link_up = loop.linkUp();
+  std::uint32_t downs = 0U;
+  std::uint8_t state = loop.state();
+  while (!loop.finished()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (loop.linkDownEvents() != downs || loop.linkUp() != link_up) {
+      downs = loop.linkDownEvents();
+      link_up = loop.linkUp();
+      std::cerr << "auv_fw: CAN " << fw.can_interface << (link_up ? " link up" : " link down") << " (down events "
+                << downs << ")\n";
+    }
+    if (loop.state() != state) {
+      state = loop.state();
+      std::cerr << "auv_fw: state " << auv::runtime::stateName(static_cast<auv::app::SupervisorState>(state)) << "\n";
+    }
+  }
   static_cast<void>(lb::RealtimeSetup::joinThread(started.thread));
   const bool telemetry_ok = writer ? writer->finish() : true;
 
@@ -183,6 +203,8 @@ int main(int argc, char** argv) {
   in.node = node.get();
   in.loop = &loop.stats();
   in.port = port->status();
+  in.reconnect_attempts = port->diagnostics().reconnect_attempts;
+  in.last_open_error = lb::toString(port->lastOpenResult().error);
   in.lock_step = lock_step;
   in.telemetry_rows = writer ? writer->rows() : 0U;
   const std::string summary = auv::runtime::formatSummary(in);
