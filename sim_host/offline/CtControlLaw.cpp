@@ -8,10 +8,15 @@
 namespace auv::sim {
 
 bool CtControlLaw::init(const core::CoreParams& params, const core::Vector6& initial_eta) {
-  reference_.init(params.reference, initial_eta);
-  ct_.setLambda(params.controller.lambda);
+  params_ = params;
+  ct_.setLambda(params_.controller.lambda);
+  return reset(initial_eta);
+}
+
+bool CtControlLaw::reset(const core::Vector6& eta) {
+  reference_.init(params_.reference, eta);
   out_ = core::CoreOutput{};
-  return allocator_.init(params.thrusters, params.allocation);
+  return allocator_.init(params_.thrusters, params_.allocation);
 }
 
 const core::CoreOutput& CtControlLaw::step(const core::Measurement& measurement, std::uint64_t tick) {

@@ -16,11 +16,14 @@ class CtControlLaw final : public app::ControlLaw {
   CtControlLaw(const PlantModel& model, const CurrentSample& current) : ct_(model, core::Vector6::Zero()), current_(&current) {}
 
   [[nodiscard]] bool init(const core::CoreParams& params, const core::Vector6& initial_eta);
+  /// Start afresh (the node arms): the reference rests at eta, the allocator's rate-limit memory is cleared.
+  [[nodiscard]] bool reset(const core::Vector6& eta) override;
   [[nodiscard]] const core::CoreOutput& step(const core::Measurement& measurement, std::uint64_t tick) override;
 
  private:
   ComputedTorque ct_;
   const CurrentSample* current_;
+  core::CoreParams params_{};
   core::ReferenceGenerator reference_{};
   core::ControlAllocator allocator_{};
   core::CoreOutput out_{};

@@ -1,6 +1,7 @@
 // OfflineRun.cpp — see OfflineRun.hpp.
 #include "sim_host/offline/OfflineRun.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -9,7 +10,9 @@
 #include "hal/inproc/InProcessBus.hpp"
 #include "hal/inproc/InProcessPort.hpp"
 #include "sim_host/offline/CtControlLaw.hpp"
+#include "sim_host/offline/PlantCsv.hpp"
 #include "sim_host/offline/SimNode.hpp"
+#include "telemetry/TelemetryCsv.hpp"
 
 namespace auv::sim {
 
@@ -19,17 +22,23 @@ std::uint32_t rejects(const protocol::RxCounters& c) {
 }
 }  // namespace
 
-const core::CoreOutput* offlineTick(hal::InProcessBus& bus, SimNode& sim, app::ControllerNode& node,
-                                    std::uint64_t k, std::uint64_t now_ns) {
+OfflineTick offlineTick(hal::InProcessBus& bus, SimNode& sim, app::ControllerNode& node, std::uint64_t k,
+                        std::uint64_t now_ns) {
   bus.setTimeNs(now_ns);
   sim.publish(k);
-  const core::CoreOutput* out = node.service(now_ns);
-  sim.receive(k);
+  const app::NodeTelemetry& tel = node.tick(now_ns, app::LoopTiming{});
+  const bool answered = sim.receive(k);
   sim.advance(k);
-  return out;
+  return OfflineTick{tel, answered};
 }
 
 OfflineRunResult runOffline(const Scenario& scenario, ControllerKind kind, const std::string& csv_path) {
+  OfflineOutputs out;
+  out.combined_csv = csv_path;
+  return runOffline(scenario, kind, out);
+}
+
+OfflineRunResult runOffline(const Scenario& scenario, ControllerKind kind, const OfflineOutputs& out) {
   OfflineRunResult result;
   const std::unique_ptr<PlantModel> plant = scenario.vehicle == VehicleKind::kNpsAuv
                                                 ? makeNpsAuvPlant(scenario.variant)
@@ -44,11 +53,13 @@ OfflineRunResult runOffline(const Scenario& scenario, ControllerKind kind, const
 
   SimNode sim(scenario, *plant, sim_port);
 
+  // The law starts at the firmware's rest pose, as in auv_fw; the node resets it at the measured pose
+  // when it arms.
   core::CoreParams params = scenario.core;
   std::unique_ptr<app::ControlLaw> law;
   if (kind == ControllerKind::kCt) {
     auto ct = std::make_unique<CtControlLaw>(*plant, sim.current());
-    if (!ct->init(params, scenario.initial_eta)) {
+    if (!ct->init(params, scenario.firmware.initial_eta)) {
       result.error = "thruster layout rejected by the allocator";
       return result;
     }
@@ -56,39 +67,77 @@ OfflineRunResult runOffline(const Scenario& scenario, ControllerKind kind, const
   } else {
     params.controller.mode = kind == ControllerKind::kNn ? core::ControllerMode::kNn : core::ControllerMode::kPd;
     auto core_law = std::make_unique<app::CoreControlLaw>();
-    if (!core_law->init(params, scenario.initial_eta)) {
+    if (!core_law->init(params, scenario.firmware.initial_eta)) {
       result.error = "thruster layout rejected by the allocator";
       return result;
     }
     law = std::move(core_law);
   }
-  const auto nav_timeout_ns = static_cast<std::uint64_t>(scenario.nav_timeout_s * 1e9);
-  app::ControllerNode node(fw_port, *law, nav_timeout_ns);
+  app::ControllerNode node(fw_port, *law, scenario.firmware.nodeConfig(config::LoopTiming::kLockStep));
 
-  RunRecorder rec(csv_path, scenario.core.thrusters.count, scenario.core.controller.dt_s, scenario.transient_s,
-                  scenario.duration_s, scenario.csv_period_s);
+  const double dt = scenario.dt();
+  const int n = scenario.core.thrusters.count;
+  RunRecorder rec(out.combined_csv, n, dt, scenario.transient_s, scenario.duration_s, scenario.csv_period_s);
   if (!rec.ok()) {
-    result.error = "cannot write " + csv_path;
+    result.error = "cannot write " + out.combined_csv;
+    return result;
+  }
+  std::unique_ptr<telemetry::TelemetryCsv> fw_csv;
+  if (!out.fw_csv.empty()) {
+    fw_csv = std::make_unique<telemetry::TelemetryCsv>(out.fw_csv, n, dt, scenario.firmware.telemetry_every, true);
+    if (!fw_csv->ok()) {
+      result.error = "cannot write " + out.fw_csv;
+      return result;
+    }
+  }
+  PlantCsv plant_csv(out.plant_csv, sim.thrusterCount(), dt, scenario.firmware.telemetry_every);
+  if (!plant_csv.ok()) {
+    result.error = "cannot write " + out.plant_csv;
     return result;
   }
 
-  const double dt = scenario.core.controller.dt_s;
   const auto ticks = static_cast<std::uint64_t>(std::llround(scenario.duration_s / dt));
   const core::CoreOutput idle{};
   const auto start = std::chrono::steady_clock::now();
   for (std::uint64_t k = 0; k < ticks; ++k) {
     const auto now_ns = static_cast<std::uint64_t>(std::llround(static_cast<double>(k) * dt * 1e9));
-    const core::CoreOutput* out = offlineTick(bus, sim, node, k, now_ns);
-    rec.add(k, out != nullptr ? *out : idle, sim.eta(), sim.nu(), sim.thrusts());
+    const OfflineTick t = offlineTick(bus, sim, node, k, now_ns);
+    const app::NodeTelemetry& tel = t.node;
+    if (fw_csv) {
+      fw_csv->add(tel);
+    }
+    plant_csv.add(k, sim.eta(), sim.nu(), sim.thrusts(), sim.lastCommand());
+    rec.add(k, tel.stepped ? tel.output : idle, sim.eta(), sim.nu(), sim.thrusts());
+    result.unanswered_ticks += t.answered ? 0U : 1U;
+    result.node_fault_ticks += tel.state == app::SupervisorState::kFault ? 1U : 0U;
+    if (tel.stepped) {
+      ++result.law_steps;
+      result.first_step_tick = std::min(result.first_step_tick, k);
+    } else if (result.first_step_tick == OfflineRunResult::kNever) {
+      result.max_abs_cmd_before_arm = std::max({result.max_abs_cmd_before_arm, tel.command.cwiseAbs().maxCoeff(),
+                                                sim.lastCommand().cwiseAbs().maxCoeff()});
+    }
   }
   const auto stop = std::chrono::steady_clock::now();
 
   result.metrics = rec.finish();
+  if (fw_csv) {
+    if (!fw_csv->close()) {
+      result.error = "write failed: " + out.fw_csv;
+      return result;
+    }
+  }
+  result.plant_rows = plant_csv.rows();
+  if (!plant_csv.close()) {
+    result.error = "write failed: " + out.plant_csv;
+    return result;
+  }
   result.ticks = ticks;
   result.wall_s = std::chrono::duration<double>(stop - start).count();
   result.realtime_factor = result.wall_s > 0.0 ? scenario.duration_s / result.wall_s : 0.0;
   result.nav_rejects = rejects(node.navCounters());
   result.cmd_rejects = rejects(sim.commandCounters());
+  result.final_state = node.last().state;
   result.ok = true;
   return result;
 }

@@ -1,8 +1,13 @@
-// OfflineRun.hpp — one controller on one scenario, core and plant in one process, faster than real time,
-// with every measurement and command crossing the same CAN codec as on the vehicle (in-process bus):
-// tick k: SimNode.publish → bus → ControllerNode.service → bus → SimNode.receive → SimNode.advance.
+// OfflineRun.hpp — one controller on one scenario, firmware node and plant in one process, faster than real
+// time, with every frame crossing the same CAN codec as on the vehicle (in-process bus) and the controller
+// node configured exactly as auv_fw in lock-step (scenario.firmware.nodeConfig(kLockStep)):
+// tick k: SimNode.publish (operator, EscFeedback, NavState k) → bus → ControllerNode.tick → bus →
+// SimNode.receive (the answer to k) → SimNode.advance. The law steps only once the node is armed (the
+// scenario's operator sends Disarm at tick 0 and Arm at its arm tick).
 #pragma once
 
+#include <cstdint>
+#include <limits>
 #include <string>
 
 #include "app/ControllerNode.hpp"
@@ -12,7 +17,16 @@
 
 namespace auv::sim {
 
+/// What a run writes; an empty path writes nothing.
+struct OfflineOutputs {
+  std::string combined_csv;  //!< RunRecorder: every signal, decimated to scenario.csv_period_s
+  std::string fw_csv;        //!< telemetry::TelemetryCsv (the firmware's telemetry, as auv_fw writes it)
+  std::string plant_csv;     //!< PlantCsv (as auv_sim writes it)
+};
+
 struct OfflineRunResult {
+  static constexpr std::uint64_t kNever = std::numeric_limits<std::uint64_t>::max();
+
   bool ok = false;
   std::string error;            //!< why it did not run
   RunMetrics metrics{};
@@ -21,17 +35,33 @@ struct OfflineRunResult {
   std::uint64_t ticks = 0U;
   std::uint32_t nav_rejects = 0U;  //!< NavState frames the controller rejected (must be 0 offline)
   std::uint32_t cmd_rejects = 0U;  //!< ThrusterCmd frames the simulator rejected (must be 0 offline)
+  std::uint64_t unanswered_ticks = 0U;  //!< ticks whose NavState got no ThrusterCmd (must be 0 offline)
+  std::uint64_t law_steps = 0U;         //!< ticks the law stepped
+  std::uint64_t first_step_tick = kNever;  //!< first tick the law stepped (the arm tick), kNever if none
+  /// max |command| sent by the node or applied by the plant before first_step_tick [-1, 1]
+  double max_abs_cmd_before_arm = 0.0;
+  std::uint64_t node_fault_ticks = 0U;  //!< ticks the controller node reported state fault
+  app::SupervisorState final_state = app::SupervisorState::kBoot;
+  std::uint64_t plant_rows = 0U;  //!< rows written to plant_csv
 };
 
 class SimNode;
 
-/// One lock-step offline tick k at now_ns: SimNode.publish → bus → ControllerNode.service → bus →
-/// SimNode.receive → SimNode.advance. Returns the controller's output, or nullptr if the law did not run.
-/// The one definition of the tick order, shared by runOffline and the whole-tick benchmark. O(1).
-const core::CoreOutput* offlineTick(hal::InProcessBus& bus, SimNode& sim, app::ControllerNode& node,
-                                    std::uint64_t k, std::uint64_t now_ns);
+/// The outcome of one offline tick.
+struct OfflineTick {
+  const app::NodeTelemetry& node;  //!< the controller node's record of this tick (output valid if stepped)
+  bool answered;                   //!< the simulator received and applied the answer to NavState k
+};
 
-/// Runs `kind` on `scenario`; writes the CSV to csv_path unless it is empty.
+/// One lock-step offline tick k at now_ns: SimNode.publish → bus → ControllerNode.tick → bus →
+/// SimNode.receive → SimNode.advance. The one definition of the tick order, shared by runOffline and the
+/// whole-tick benchmark. O(1).
+OfflineTick offlineTick(hal::InProcessBus& bus, SimNode& sim, app::ControllerNode& node, std::uint64_t k,
+                        std::uint64_t now_ns);
+
+/// Runs `kind` on `scenario` and writes the outputs that have a path.
+[[nodiscard]] OfflineRunResult runOffline(const Scenario& scenario, ControllerKind kind, const OfflineOutputs& out);
+/// Same, writing only the combined CSV (csv_path may be empty).
 [[nodiscard]] OfflineRunResult runOffline(const Scenario& scenario, ControllerKind kind, const std::string& csv_path);
 
 }  // namespace auv::sim

@@ -2,12 +2,11 @@
 #include "sim_host/offline/Scenario.hpp"
 
 #include <array>
+#include <cmath>
 #include <filesystem>
 
-#include "config/ControllerConfig.hpp"
 #include "config/TomlFile.hpp"
 #include "config/TomlReader.hpp"
-#include "config/TrajectoryConfig.hpp"
 
 namespace auv::sim {
 
@@ -21,6 +20,11 @@ const char* controllerName(ControllerKind kind) {
       return "ct";
   }
   return "?";
+}
+
+std::uint64_t Scenario::armTick() const {
+  const double period_s = dt();
+  return period_s > 0.0 ? static_cast<std::uint64_t>(std::llround(arm_at_s / period_s)) : 0U;
 }
 
 namespace {
@@ -76,9 +80,8 @@ void readScenarioTable(TomlReader& s, Scenario& out) {
   if (out.transient_s >= out.duration_s && out.duration_s > 0.0) {
     s.error("transient_s", "must be shorter than duration_s");
   }
-  s.readString("controller", out.controller_file, Presence::kRequired);
+  s.readString("firmware", out.firmware_file, Presence::kRequired);
   s.readString("thrusters", out.thrusters_file, Presence::kRequired);
-  s.readString("trajectory", out.trajectory_file, Presence::kRequired);
 
   s.ignore("controllers");  // an array of strings: read by loadScenario below
   s.finish();
@@ -174,31 +177,53 @@ config::Loaded<Scenario> loadScenario(const std::string& path) {
   }
   if (std::optional<TomlReader> o = root.table("output", Presence::kOptional)) {
     o->readDouble("csv_period_s", sc.csv_period_s, Presence::kOptional, NumberCheck::closed(0.001, 10.0));
-    o->readDouble("nav_timeout_s", sc.nav_timeout_s, Presence::kOptional, NumberCheck::closed(0.001, 10.0));
     o->finish();
+  }
+  std::string arm_line = " (the default)";
+  if (std::optional<TomlReader> op = root.table("operator", Presence::kOptional)) {
+    if (op->has("arm_at_s")) {
+      arm_line = op->lineOf("arm_at_s");
+    }
+    op->readBool("enabled", sc.operator_enabled, Presence::kOptional);
+    op->readDouble("arm_at_s", sc.arm_at_s, Presence::kOptional, NumberCheck::positive());
+    op->finish();
   }
   root.finish();
 
-  if (!sc.controller_file.empty()) {
-    const std::string f = resolve(path, sc.controller_file);
-    take(config::loadController(f), sc.core.controller, errors, path, "controller", f);
-  }
-  if (!sc.trajectory_file.empty()) {
-    const std::string f = resolve(path, sc.trajectory_file);
-    take(config::loadTrajectory(f), sc.core.reference, errors, path, "trajectory", f);
-  }
-  if (!sc.thrusters_file.empty()) {
-    config::ThrusterConfig tc;
-    const std::string f = resolve(path, sc.thrusters_file);
-    if (take(config::loadThrusters(f), tc, errors, path, "thrusters", f)) {
-      sc.core.thrusters = tc.layout;
-      sc.core.allocation = tc.allocation;
+  bool firmware_ok = false;
+  if (!sc.firmware_file.empty()) {
+    sc.firmware_file = resolve(path, sc.firmware_file);
+    if (take(config::loadFirmware(sc.firmware_file), sc.firmware, errors, path, "firmware", sc.firmware_file)) {
+      sc.core = sc.firmware.core;
+      firmware_ok = true;
     }
   }
-  if (errors.empty()) {
-    const double dt = sc.core.controller.dt_s;
-    if (sc.core.reference.dt_s != dt || sc.core.allocation.dt_s != dt) {
-      errors.push_back({path, "scenario", "controller, trajectory and allocation dt_s must be equal (one base tick)"});
+  bool plant_thrusters_ok = false;
+  if (!sc.thrusters_file.empty()) {
+    sc.thrusters_file = resolve(path, sc.thrusters_file);
+    plant_thrusters_ok =
+        take(config::loadThrusters(sc.thrusters_file), sc.plant_thrusters, errors, path, "thrusters", sc.thrusters_file);
+  }
+  if (firmware_ok && plant_thrusters_ok && sc.plant_thrusters.layout.count != sc.core.thrusters.count) {
+    errors.push_back({path, "scenario.thrusters",
+                      "the plant has " + std::to_string(sc.plant_thrusters.layout.count) +
+                          " thrusters but the firmware's layout (" + sc.firmware.thrusters_file + ") has " +
+                          std::to_string(sc.core.thrusters.count) + ": ThrusterCmd slots would not match"});
+  }
+  if (firmware_ok && sc.duration_s > 0.0) {
+    // The Arm frame must come after the supervisor left boot (boot_fresh_samples consecutive fresh samples,
+    // ticks 0 … n−1) and before the end of the run, or the law never steps.
+    const double dt = sc.dt();
+    const std::uint64_t earliest = static_cast<std::uint64_t>(sc.firmware.boot_fresh_samples) + 1U;
+    if (sc.armTick() < earliest) {
+      errors.push_back({path, "operator.arm_at_s",
+                        "must be >= (boot_fresh_samples + 1) * dt = " + std::to_string(static_cast<double>(earliest) * dt) +
+                            " s (the firmware is still booting before that), got " + std::to_string(sc.arm_at_s) +
+                            arm_line});
+    } else if (sc.arm_at_s >= sc.duration_s) {
+      errors.push_back({path, "operator.arm_at_s",
+                        "must be shorter than scenario.duration_s (the law would never run), got " +
+                            std::to_string(sc.arm_at_s) + arm_line});
     }
   }
   return config::Loaded<Scenario>::fromParts(std::move(sc), std::move(errors));

@@ -1,7 +1,17 @@
 // Scenario.hpp — one closed-loop experiment as a real config file (config/scenarios/*.toml): which vehicle,
-// which controller/thruster/trajectory files (paths relative to the scenario file), plant and thruster-model
-// settings, ocean current, sensor noise, run length and output. Loaded and validated at start-up; every
-// error names file, key and reason, and nothing runs on a bad scenario.
+// which firmware configuration runs on it (config/firmware/*.toml: the controller, its view of the thrusters,
+// the trajectory, the safety and telemetry settings — the same file auv_fw reads), the plant's TRUE thruster
+// file, plant and thruster-model settings, ocean current, sensor noise, the simulated operator console, run
+// length and output. Paths are relative to the scenario file. Loaded and validated at start-up; every error
+// names file, key and reason, and nothing runs on a bad scenario.
+//
+// Schema (unknown keys are errors):
+//   [scenario]  name, vehicle ("npsauv" | "bluerov2_heavy"), duration_s (0, 86400], firmware, thrusters
+//               (required); description, transient_s (≥ 0, < duration_s), controllers (opt)
+//   [plant] variant, substeps, initial_eta, initial_nu      [thruster_model] dynamics, time_constant_s,
+//   command_timeout_s      [current] …      [noise] …      [output] csv_period_s
+//   [operator]  enabled (bool, opt true): the simulator sends EStopArm Disarm at tick 0 and Arm at arm_at_s;
+//               arm_at_s (opt 0.05) [s]: ≥ (firmware boot_fresh_samples + 1)·dt (after boot) and < duration_s
 #pragma once
 
 #include <string>
@@ -9,6 +19,7 @@
 
 #include "config/ConfigError.hpp"
 #include "config/Loaded.hpp"
+#include "config/FirmwareConfig.hpp"
 #include "config/ThrusterConfig.hpp"
 #include "core/ControlCore.hpp"
 #include "sim_host/env/OceanCurrent.hpp"
@@ -35,8 +46,12 @@ struct Scenario {
   double transient_s = 0.0;    //!< metrics ignore t < transient_s [s]
   std::vector<ControllerKind> controllers;
 
-  core::CoreParams core{};            //!< controller + trajectory + thrusters + allocation
-  std::string controller_file, thrusters_file, trajectory_file;
+  std::string firmware_file;          //!< resolved path of [scenario] firmware
+  config::FirmwareConfig firmware{};  //!< the firmware configuration (as auv_fw loads it)
+  core::CoreParams core{};            //!< = firmware.core: the controller's view (its thruster file included)
+
+  std::string thrusters_file;                //!< resolved path of [scenario] thrusters: the PLANT's thrusters
+  config::ThrusterConfig plant_thrusters{};  //!< true geometry and limits (B and the ESC bank of SimNode)
 
   int plant_substeps = 1;                               //!< RK4 steps per control period
   core::Vector6 initial_eta = core::Vector6::Zero();    //!< [m, rad]
@@ -47,8 +62,15 @@ struct Scenario {
   bool current_enabled = false;
   OceanCurrentParams current{};
   SensorNoiseParams noise{};
-  double csv_period_s = 0.02;   //!< one CSV row every csv_period_s [s]
-  double nav_timeout_s = 0.02;  //!< controller side: older navigation data is stale [s]
+  double csv_period_s = 0.02;   //!< one combined-CSV row every csv_period_s [s]
+
+  bool operator_enabled = true;  //!< the simulator plays the operator console (EStopArm Disarm, then Arm)
+  double arm_at_s = 0.05;        //!< time of the Arm frame [s]
+
+  /// Control period = the firmware's loop period [s].
+  [[nodiscard]] double dt() const { return core.controller.dt_s; }
+  /// Tick of the Arm frame: round(arm_at_s / dt).
+  [[nodiscard]] std::uint64_t armTick() const;
 };
 
 /// Parse, validate and load the scenario and the files it names. Nothing partial.

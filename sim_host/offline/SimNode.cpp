@@ -1,7 +1,11 @@
 // SimNode.cpp — see SimNode.hpp.
 #include "sim_host/offline/SimNode.hpp"
 
+#include <cmath>
+
 #include "core/allocation/ThrusterEffectiveness.hpp"
+#include "protocol/ControllerStatusCodec.hpp"
+#include "protocol/EscFeedbackCodec.hpp"
 #include "protocol/NavStateCodec.hpp"
 #include "sim_host/plant/Rk4.hpp"
 
@@ -15,16 +19,17 @@ constexpr double kNsPerS = 1e9;
 SimNode::SimNode(const Scenario& scenario, const PlantModel& plant, hal::CanPort& port)
     : plant_(&plant),
       port_(&port),
-      dt_s_(scenario.core.controller.dt_s),
+      dt_s_(scenario.dt()),
       substeps_(scenario.plant_substeps),
-      thruster_count_(scenario.core.thrusters.count),
-      b_(core::buildEffectiveness(scenario.core.thrusters)),
+      thruster_count_(scenario.plant_thrusters.layout.count),
+      b_(core::buildEffectiveness(scenario.plant_thrusters.layout)),
       current_enabled_(scenario.current_enabled),
+      operator_(scenario.operator_enabled, scenario.armTick()),
       // The ESC keeps the newest command; its own timeout (ThrusterModel) is what zeroes thrust.
       cmd_rx_(static_cast<std::uint64_t>(scenario.command_timeout_s * kNsPerS)),
       eta_(scenario.initial_eta),
       nu_(scenario.initial_nu) {
-  bank_.init(scenario.core.thrusters, scenario.thruster_dynamics, scenario.thruster_time_constant_s,
+  bank_.init(scenario.plant_thrusters.layout, scenario.thruster_dynamics, scenario.thruster_time_constant_s,
              scenario.command_timeout_s);
   ocean_.init(scenario.current);
   noise_.init(scenario.noise);
@@ -33,7 +38,27 @@ SimNode::SimNode(const Scenario& scenario, const PlantModel& plant, hal::CanPort
                      n.nu_bias.isZero(0.0));
 }
 
+std::uint64_t SimNode::nsOf(std::uint64_t tick) const {
+  return static_cast<std::uint64_t>(std::llround(static_cast<double>(tick) * dt_s_ * kNsPerS));
+}
+
+void SimNode::sendEscFeedback() {
+  protocol::EscFeedbackMsg msg;
+  msg.thrust_N = bank_.thrusts();
+  msg.fault_mask = 0U;
+  hal::CanFrame frame{};
+  if (protocol::EscFeedbackCodec::encode(msg, esc_counter_.next(), frame) == protocol::EncodeStatus::kNonFinite) {
+    return;
+  }
+  ++stats_.esc_feedback_sent;
+  static_cast<void>(hal::sendCounted(*port_, frame, stats_.tx));
+}
+
 void SimNode::publish(std::uint64_t tick) {
+  operator_.publish(tick, *port_, stats_.tx);
+  if (tick % kEscFeedbackEvery == 0U) {
+    sendEscFeedback();
+  }
   const double t = timeOf(tick);
   if (current_enabled_) {
     current_.ned_m_s = ocean_.sample(t);
@@ -45,29 +70,51 @@ void SimNode::publish(std::uint64_t tick) {
     measurement_.eta = eta_;
     measurement_.nu = nu_;
   }
-  protocol::NavStateMsg msg;
-  msg.eta = measurement_.eta;
-  msg.nu = measurement_.nu;
-  msg.tick = static_cast<std::uint32_t>(tick);
+  nav_msg_.eta = measurement_.eta;
+  nav_msg_.nu = measurement_.nu;
+  nav_msg_.tick = static_cast<std::uint32_t>(tick);
+  have_nav_ = false;
   hal::CanFrame frame{};
-  if (protocol::NavStateCodec::encode(msg, nav_counter_.next(), frame) == protocol::EncodeStatus::kNonFinite) {
+  if (protocol::NavStateCodec::encode(nav_msg_, nav_counter_.next(), frame) == protocol::EncodeStatus::kNonFinite) {
     return;  // a diverged plant publishes nothing; the controller goes stale and stops the thrusters
   }
+  have_nav_ = true;
+  ++stats_.nav_sent;
   static_cast<void>(hal::sendCounted(*port_, frame, stats_.tx));
 }
 
-void SimNode::receive(std::uint64_t tick) {
-  const double t = timeOf(tick);
-  const auto now_ns = static_cast<std::uint64_t>(static_cast<double>(tick) * dt_s_ * kNsPerS);
+bool SimNode::republish() {
+  if (!have_nav_) {
+    return false;
+  }
   hal::CanFrame frame{};
-  for (int i = 0; i < kMaxFramesPerReceive; ++i) {
+  if (protocol::NavStateCodec::encode(nav_msg_, nav_counter_.next(), frame) == protocol::EncodeStatus::kNonFinite) {
+    return false;
+  }
+  ++stats_.nav_sent;
+  ++stats_.nav_resends;
+  return hal::sendCounted(*port_, frame, stats_.tx) == hal::IoResult::kOk;
+}
+
+template <class Apply>
+int SimNode::drain(std::uint64_t tick, Apply&& apply) {
+  const std::uint64_t now_ns = nsOf(tick);
+  hal::CanFrame frame{};
+  int from_controller = 0;
+  for (int read = 0; read < kMaxFramesPerReceive; ++read) {
     if (port_->receive(frame) != hal::IoResult::kOk) {
       break;
     }
-    if (frame.id != protocol::ThrusterCmdCodec::kId || frame.extended) {
+    if (!frame.extended && frame.id == protocol::ControllerStatusCodec::kId) {
+      ++stats_.status_frames;
+      ++from_controller;
+      continue;
+    }
+    if (frame.extended || frame.id != protocol::ThrusterCmdCodec::kId) {
       ++stats_.rx_unknown_id;
       continue;
     }
+    ++from_controller;
     if (cmd_rx_.onFrame(frame, now_ns) != protocol::RxResult::kAccepted) {
       continue;
     }
@@ -75,15 +122,57 @@ void SimNode::receive(std::uint64_t tick) {
     if (cmd_rx_.latest(now_ns, msg) != protocol::Freshness::kFresh) {
       continue;
     }
-    if (msg.readiness == protocol::ThrusterReadiness::kEngaged) {
-      command_ = msg.command;
-      ++stats_.commands_applied;
-    } else {
-      command_.setZero();
-      ++stats_.standby_commands;
-    }
-    bank_.setCommands(command_, t);
+    apply(msg);
   }
+  return from_controller;
+}
+
+int SimNode::drainPending(std::uint64_t tick) {
+  return drain(tick, [this](const protocol::ThrusterCmdMsg& /*msg*/) { ++stats_.ignored_commands; });
+}
+
+void SimNode::applyCommand(const protocol::ThrusterCmdMsg& msg, std::uint64_t tick) {
+  if (msg.readiness == protocol::ThrusterReadiness::kEngaged) {
+    command_ = msg.command;
+    ++stats_.commands_applied;
+  } else {
+    command_.setZero();
+    ++stats_.standby_commands;
+  }
+  bank_.setCommands(command_, timeOf(tick));
+}
+
+bool SimNode::receive(std::uint64_t tick) {
+  if (answered_ && answered_tick_ != tick) {
+    answered_ = false;
+  }
+  const auto wire_tick = static_cast<std::uint32_t>(tick);
+  drain(tick, [&](const protocol::ThrusterCmdMsg& msg) {
+    if (answered_ || msg.nav_tick != wire_tick) {
+      ++stats_.ignored_commands;  // a late answer, a Standby frame between samples, or a duplicate
+      return;
+    }
+    applyCommand(msg, tick);
+    answered_ = true;
+    answered_tick_ = tick;
+  });
+  return answered_;
+}
+
+bool SimNode::receiveLatest(std::uint64_t tick) {
+  bool have = false;
+  protocol::ThrusterCmdMsg newest;
+  drain(tick, [&](const protocol::ThrusterCmdMsg& msg) {
+    if (have) {
+      ++stats_.ignored_commands;  // superseded by a newer frame in the same drain
+    }
+    newest = msg;
+    have = true;
+  });
+  if (have) {
+    applyCommand(newest, tick);
+  }
+  return have;
 }
 
 void SimNode::advance(std::uint64_t tick) {

@@ -1,6 +1,19 @@
-// SimNode.hpp — the plant side of one tick on the bus: publish the (noisy) navigation state as NavState,
-// take ThrusterCmd frames, drive the thruster/ESC models and integrate the vehicle by RK4 over the control
-// period. The same class serves the offline runner (in-process bus) and auv_sim (SocketCAN).
+// SimNode.hpp — the plant side of one tick on the bus: (operator console) → publish the (noisy) navigation
+// state as NavState, take ThrusterCmd frames, drive the thruster/ESC models, integrate the vehicle by RK4
+// over the control period, and report the thrusts as EscFeedback every kEscFeedbackEvery ticks. The same
+// class serves the offline runner (in-process bus) and auv_sim (SocketCAN), so both run the same plant code.
+//
+// Per tick k the caller runs: publish(k) → [controller] → receive(k) (lock-step) or receiveLatest(k)
+// (real time) → advance(k). publish(k) sends, in this order: the operator's EStopArm frame of tick k (Disarm
+// at 0, Arm at the scenario's arm tick), EscFeedback when k % kEscFeedbackEvery == 0, then NavState k —
+// NavState last, so whatever the controller needs for tick k is on the bus when the sample arrives.
+//
+// Lock-step answer rule (receive): only a ThrusterCmd whose NavTick == k is applied, and only the first one
+// for k; commands for other ticks (late answers to a resent sample, Standby frames a disarmed controller
+// sends between samples) are drained, validated and ignored. Real time (receiveLatest): the newest fresh
+// command is applied, whatever its NavTick. In both, Standby means zero thrust; the ESC models' own
+// command timeout (scenario command_timeout_s) zeroes thrust when commands stop.
+// Simulated time is tick·dt in both modes (also for the receive channel's stale check).
 #pragma once
 
 #include <cstdint>
@@ -8,10 +21,12 @@
 #include "core/Types.hpp"
 #include "hal/CanPort.hpp"
 #include "protocol/AliveCounter.hpp"
+#include "protocol/NavStateMsg.hpp"
 #include "protocol/RxChannel.hpp"
 #include "protocol/ThrusterCmdCodec.hpp"
 #include "sim_host/env/OceanCurrent.hpp"
 #include "sim_host/env/SensorNoise.hpp"
+#include "sim_host/offline/OperatorConsole.hpp"
 #include "sim_host/offline/PlantModel.hpp"
 #include "sim_host/offline/Scenario.hpp"
 #include "sim_host/thruster/ThrusterBank.hpp"
@@ -20,20 +35,42 @@ namespace auv::sim {
 
 struct SimNodeStats {
   std::uint64_t commands_applied = 0U;  //!< ThrusterCmd frames (Engaged) that reached the ESC models
-  std::uint64_t standby_commands = 0U;  //!< ThrusterCmd frames with Readiness = Standby (zero thrust)
-  hal::TxCounters tx{};                //!< NavState sends that were dropped (queue full) or refused
-  std::uint32_t rx_unknown_id = 0U;
+  std::uint64_t standby_commands = 0U;  //!< ThrusterCmd frames with Readiness = Standby applied (zero thrust)
+  std::uint64_t ignored_commands = 0U;  //!< valid ThrusterCmd frames not applied (other tick, or a duplicate)
+  std::uint64_t nav_sent = 0U;          //!< NavState frames handed to the port (resends included)
+  std::uint64_t nav_resends = 0U;       //!< republish() calls that sent a frame
+  std::uint64_t esc_feedback_sent = 0U; //!< EscFeedback frames handed to the port
+  std::uint64_t status_frames = 0U;     //!< ControllerStatus frames seen (not decoded: the plant ignores them)
+  hal::TxCounters tx{};                 //!< sends that were dropped (queue full) or refused (port down)
+  std::uint32_t rx_unknown_id = 0U;     //!< frames that are neither ThrusterCmd nor ControllerStatus
 };
 
 class SimNode {
  public:
-  /// The plant model must outlive the node.
+  /// Every 10th tick an EscFeedback frame (100 Hz at 1 kHz; config/can/README.md frame schedule).
+  static constexpr std::uint64_t kEscFeedbackEvery = 10U;
+  static constexpr int kMaxFramesPerReceive = 64;  //!< bound of one receive call's drain loop
+
+  /// The plant model and the port must outlive the node. The scenario is read here only.
   SimNode(const Scenario& scenario, const PlantModel& plant, hal::CanPort& port);
 
-  /// Sample the current and the sensors at tick k and send NavState{η̃, ν̃, k}. O(1).
+  /// Operator frame of tick k (if any), EscFeedback (every kEscFeedbackEvery ticks), then sample the
+  /// current and the sensors at tick k and send NavState{η̃, ν̃, k}. O(1).
   void publish(std::uint64_t tick);
-  /// Drain ThrusterCmd frames (bounded) and hand fresh commands to the ESC models. O(frames).
-  void receive(std::uint64_t tick);
+  /// Send the last NavState again, unchanged but with a new alive counter (lock-step answer timeout).
+  /// Nothing is sampled again, so a resend does not change the run. False if there is nothing to resend
+  /// or the port did not take the frame.
+  bool republish();
+  /// Lock-step: drain (bounded) and apply the first ThrusterCmd answering tick k. Returns whether tick k
+  /// has been answered (by this call or an earlier one). O(frames).
+  bool receive(std::uint64_t tick);
+  /// Real time: drain (bounded) and apply the newest fresh ThrusterCmd. Returns whether one was applied
+  /// in this call. O(frames).
+  bool receiveLatest(std::uint64_t tick);
+  /// Drain (bounded) without applying anything: ThrusterCmd frames are still validated (so the alive
+  /// counter stays in sync) and counted as ignored. Returns the controller frames seen (ThrusterCmd or
+  /// ControllerStatus, valid or not): > 0 means a controller is on the bus. O(frames).
+  int drainPending(std::uint64_t tick);
   /// Integrate thrusters and vehicle from t_k to t_k + dt (plant_substeps RK4 steps). O(substeps).
   void advance(std::uint64_t tick);
 
@@ -41,17 +78,25 @@ class SimNode {
   [[nodiscard]] const core::Vector6& nu() const { return nu_; }
   [[nodiscard]] const core::ThrusterVector& thrusts() const { return bank_.thrusts(); }
   [[nodiscard]] const core::Vector6& appliedWrench() const { return tau_; }   //!< last substep's B·f [N, N m]
+  /// The command the ESC models were last given (zeros for Standby) [-1, 1].
   [[nodiscard]] const core::ThrusterVector& lastCommand() const { return command_; }
   [[nodiscard]] const CurrentSample& current() const { return current_; }
   [[nodiscard]] const core::Measurement& lastMeasurement() const { return measurement_; }
   [[nodiscard]] const protocol::RxCounters& commandCounters() const { return cmd_rx_.counters(); }
   [[nodiscard]] const SimNodeStats& stats() const { return stats_; }
+  [[nodiscard]] const OperatorConsole& operatorConsole() const { return operator_; }
+  [[nodiscard]] int thrusterCount() const { return thruster_count_; }
   [[nodiscard]] double dt() const { return dt_s_; }
-
-  static constexpr int kMaxFramesPerReceive = 64;
 
  private:
   [[nodiscard]] double timeOf(std::uint64_t tick) const { return static_cast<double>(tick) * dt_s_; }
+  [[nodiscard]] std::uint64_t nsOf(std::uint64_t tick) const;
+  void sendEscFeedback();
+  /// Drain the port; calls apply(msg) for every accepted, fresh ThrusterCmd. Returns the controller frames
+  /// read (ThrusterCmd or ControllerStatus).
+  template <class Apply>
+  int drain(std::uint64_t tick, Apply&& apply);
+  void applyCommand(const protocol::ThrusterCmdMsg& msg, std::uint64_t tick);
 
   const PlantModel* plant_;
   hal::CanPort* port_;
@@ -64,8 +109,15 @@ class SimNode {
   OceanCurrent ocean_{};
   SensorNoise noise_{};
   bool noise_enabled_ = false;  //!< any σ or bias non-zero
+  OperatorConsole operator_;
   protocol::RxChannel<protocol::ThrusterCmdCodec> cmd_rx_;
   protocol::AliveCounter nav_counter_{};
+  protocol::AliveCounter esc_counter_{};
+
+  bool have_nav_ = false;              //!< nav_msg_ holds a published sample (for republish)
+  protocol::NavStateMsg nav_msg_{};    //!< the last NavState published
+  bool answered_ = false;              //!< answered_tick_ has been answered
+  std::uint64_t answered_tick_ = 0U;
 
   core::Vector6 eta_;
   core::Vector6 nu_;

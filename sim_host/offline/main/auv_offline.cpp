@@ -1,6 +1,8 @@
 // auv_offline.cpp — the offline closed loop (SPEC §3): runs a scenario's controllers (nn, pd, ct) on the
-// plant, faster than real time, through the CAN codec; writes <out>/<controller>.csv and <out>/metrics.md and
-// prints the metrics table. Exit 0 on success, 1 on a bad scenario (every error printed with file, key and
+// plant, faster than real time, through the CAN codec and the firmware's controller node in lock-step;
+// writes <out>/<controller>.csv (every signal), for nn and pd also <out>/<controller>_fw.csv (the firmware's
+// telemetry, byte-comparable with auv_fw --telemetry) and <out>/<controller>_plant.csv (byte-comparable with
+// auv_sim --plant-csv), and <out>/metrics.md, and prints the metrics table. Exit 0 on success, 1 on a bad scenario (every error printed with file, key and
 // reason), 2 on a run failure.
 #include <CLI/CLI.hpp>
 
@@ -53,15 +55,27 @@ int main(int argc, char** argv) {
 
   std::vector<auv::sim::NamedRun> runs;
   for (auv::sim::ControllerKind k : kinds) {
-    const std::string csv = no_csv ? "" : out_dir + "/" + auv::sim::controllerName(k) + ".csv";
-    auv::sim::OfflineRunResult r = auv::sim::runOffline(sc, k, csv);
+    const std::string base = out_dir + "/" + auv::sim::controllerName(k);
+    auv::sim::OfflineOutputs outputs;
+    if (!no_csv) {
+      outputs.combined_csv = base + ".csv";
+      if (k != auv::sim::ControllerKind::kCt) {  // the firmware runs nn or pd; ct exists only in the simulator
+        outputs.fw_csv = base + "_fw.csv";
+        outputs.plant_csv = base + "_plant.csv";
+      }
+    }
+    const std::string& csv = outputs.combined_csv;
+    auv::sim::OfflineRunResult r = auv::sim::runOffline(sc, k, outputs);
     if (!r.ok) {
       std::cerr << "auv_offline: " << auv::sim::controllerName(k) << ": " << r.error << "\n";
       return 2;
     }
     std::cerr << auv::sim::controllerName(k) << ": " << r.ticks << " ticks in " << r.wall_s << " s ("
               << r.realtime_factor << "x real time), rejected frames nav " << r.nav_rejects << " cmd "
-              << r.cmd_rejects << (csv.empty() ? "" : ", " + csv) << "\n";
+              << r.cmd_rejects << ", law steps from tick "
+              << (r.first_step_tick == auv::sim::OfflineRunResult::kNever ? std::string("never")
+                                                                          : std::to_string(r.first_step_tick))
+              << (csv.empty() ? "" : ", " + csv) << "\n";
     runs.push_back({k, r});
   }
   const std::string md = auv::sim::metricsMarkdown(sc, runs);
