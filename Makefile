@@ -2,7 +2,7 @@
 # when all is there), configure, build and run. Everything else is plain CMake presets.
 #   make test   — the whole CTest suite (unit, closed loop, HIL over vcan; CI runs this)
 #   make demo   — the paper's experiment: closed loop on the NPS AUV, metrics table and plots
-#   make bench  — Google Benchmark programs and the jitter benchmark (not part of make test)
+#   make bench  — Google Benchmark programs and the loop-jitter benchmark next to cyclictest (not part of make test)
 PRESET ?= release
 JOBS ?= $(shell nproc)
 BUILD_DIR := build/$(PRESET)
@@ -11,7 +11,7 @@ BUILD_DIR := build/$(PRESET)
 DEB_PACKAGES := cmake ninja-build g++ make pkg-config \
   libeigen3-dev libtomlplusplus-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev \
   python3 python3-matplotlib python3-numpy \
-  can-utils iproute2 kmod user-mode-linux
+  can-utils iproute2 kmod user-mode-linux rt-tests
 
 .PHONY: deps configure build test demo bench clean
 

@@ -12,3 +12,6 @@ for b in "$build"/tests/bench/*Bench; do
   "$b" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
        --benchmark_out="$out/$name.json" --benchmark_out_format=json
 done
+
+# The loop-jitter benchmark (auv_jitter next to cyclictest, end-to-end CAN latency).
+"$(dirname "$0")/jitter/run.sh" "$build"
