@@ -76,16 +76,25 @@ void BM_OfflineTickNpsPaperNn(benchmark::State& state) {
   }
   SimNode sim(sc, *plant, sim_port);
   app::CoreControlLaw law;
-  if (!law.init(sc.core, sc.initial_eta)) {
+  if (!law.init(sc.core, sc.firmware.initial_eta)) {
     state.SkipWithError("core init");
     return;
   }
-  app::ControllerNode node(fw_port, law, 20'000'000U);
+  app::ControllerNode node(fw_port, law, sc.firmware.nodeConfig(config::LoopTiming::kLockStep));
+  // Boot and arm outside the timed loop (the scenario's operator arms at its arm tick), so every timed
+  // tick is an armed one with a law step.
   std::uint64_t k = 0;
+  for (; k <= sc.armTick(); ++k) {
+    static_cast<void>(offlineTick(bus, sim, node, k, k * 1'000'000U));
+  }
+  if (!node.last().stepped) {
+    state.SkipWithError("the node did not arm");
+    return;
+  }
   for (auto _ : state) {
     const std::uint64_t now_ns = k * 1'000'000U;
-    const core::CoreOutput* out = offlineTick(bus, sim, node, k, now_ns);
-    benchmark::DoNotOptimize(out);
+    const OfflineTick t = offlineTick(bus, sim, node, k, now_ns);
+    benchmark::DoNotOptimize(&t.node);
     ++k;
   }
   state.counters["realtime_x"] =

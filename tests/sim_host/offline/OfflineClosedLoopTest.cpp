@@ -64,6 +64,11 @@ TEST(OfflineClosedLoopTest, PaperScenarioNnBeatsPdInEveryDofWithBoundedSignals) 
   EXPECT_EQ(nn.metrics.fault_ticks, 0U);
   EXPECT_EQ(nn.nav_rejects, 0U);
   EXPECT_EQ(nn.cmd_rejects, 0U);
+  // The firmware node ran supervised: armed once at the operator's tick, never faulted, every sample answered.
+  EXPECT_EQ(nn.first_step_tick, sc.armTick());
+  EXPECT_EQ(nn.node_fault_ticks, 0U);
+  EXPECT_EQ(nn.unanswered_ticks, 0U);
+  EXPECT_EQ(nn.final_state, app::SupervisorState::kArmed);
 }
 
 TEST(OfflineClosedLoopTest, TenMinutesWithCurrentAndNoiseShowNoGrowthOfErrorOrWeights) {
@@ -80,6 +85,8 @@ TEST(OfflineClosedLoopTest, TenMinutesWithCurrentAndNoiseShowNoGrowthOfErrorOrWe
     EXPECT_LT(nn.metrics.rms_second[k], pd.metrics.rms_second[k]) << "DOF " << k;
   }
   EXPECT_EQ(nn.metrics.fault_ticks, 0U);
+  EXPECT_EQ(nn.node_fault_ticks, 0U);
+  EXPECT_EQ(nn.final_state, app::SupervisorState::kArmed);
 }
 
 TEST(OfflineClosedLoopTest, ComputedTorqueWithTheExactModelTracksTightly) {
@@ -152,10 +159,10 @@ TEST_P(BadScenarioTest, IsRejectedWithFileKeyAndReason) {
 }
 
 // Paths inside point at the shipped configs so that only the scenario itself is wrong.
-#define AUV_GOOD_FILES                                                             \
-  "controller = \"" AUV_CONFIG_DIR "/controller/npsauv_paper_normalised.toml\"\n" \
-  "thrusters = \"" AUV_CONFIG_DIR "/vehicles/npsauv_thrusters.toml\"\n"           \
-  "trajectory = \"" AUV_CONFIG_DIR "/trajectories/npsauv_paper_square.toml\"\n"
+#define AUV_GOOD_FILES                                                   \
+  "firmware = \"" AUV_CONFIG_DIR "/firmware/npsauv_paper.toml\"\n"    \
+  "thrusters = \"" AUV_CONFIG_DIR "/vehicles/npsauv_thrusters.toml\"\n"
+#define AUV_GOOD_HEAD "[scenario]\nname = \"x\"\nvehicle = \"npsauv\"\nduration_s = 10.0\n" AUV_GOOD_FILES
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadScenarioTest,
@@ -176,9 +183,31 @@ INSTANTIATE_TEST_SUITE_P(
                     "\"lqr\"]\n" AUV_GOOD_FILES,
                     "controllers[1]", "unknown controller"},
         BadScenario{"missing_file",
-                    "[scenario]\nname = \"x\"\nvehicle = \"npsauv\"\nduration_s = 10.0\ncontroller = \"nope.toml\"\n"
-                    "thrusters = \"nope2.toml\"\ntrajectory = \"nope3.toml\"\n",
-                    "scenario.controller", "cannot read"},
+                    "[scenario]\nname = \"x\"\nvehicle = \"npsauv\"\nduration_s = 10.0\nfirmware = \"nope.toml\"\n"
+                    "thrusters = \"nope2.toml\"\n",
+                    "scenario.firmware", "cannot read"},
+        BadScenario{"missing_plant_thrusters",
+                    "[scenario]\nname = \"x\"\nvehicle = \"npsauv\"\nduration_s = 10.0\nfirmware = \"" AUV_CONFIG_DIR
+                    "/firmware/npsauv_paper.toml\"\nthrusters = \"nope2.toml\"\n",
+                    "scenario.thrusters", "cannot read"},
+        BadScenario{"missing_firmware",
+                    "[scenario]\nname = \"x\"\nvehicle = \"npsauv\"\nduration_s = 10.0\nthrusters = \"" AUV_CONFIG_DIR
+                    "/vehicles/npsauv_thrusters.toml\"\n",
+                    "scenario.firmware", "missing"},
+        BadScenario{"firmware_not_a_firmware_file",
+                    "[scenario]\nname = \"x\"\nvehicle = \"npsauv\"\nduration_s = 10.0\nfirmware = \"" AUV_CONFIG_DIR
+                    "/controller/npsauv_paper.toml\"\nthrusters = \"" AUV_CONFIG_DIR "/vehicles/npsauv_thrusters.toml\"\n",
+                    "scenario.firmware", "rejected"},
+        BadScenario{"old_controller_key", AUV_GOOD_HEAD "controller = \"../controller/npsauv_paper.toml\"\n",
+                    "scenario.controller", "unknown key"},
+        BadScenario{"old_nav_timeout_key", AUV_GOOD_HEAD "[output]\nnav_timeout_s = 0.02\n", "output.nav_timeout_s",
+                    "unknown key"},
+        BadScenario{"arm_during_boot", AUV_GOOD_HEAD "[operator]\narm_at_s = 0.005\n", "operator.arm_at_s", "boot"},
+        BadScenario{"arm_after_the_end", AUV_GOOD_HEAD "[operator]\narm_at_s = 12.0\n", "operator.arm_at_s",
+                    "duration_s"},
+        BadScenario{"operator_enabled_not_bool", AUV_GOOD_HEAD "[operator]\nenabled = 1\n", "operator.enabled", ""},
+        BadScenario{"operator_unknown_key", AUV_GOOD_HEAD "[operator]\narm_at = 0.1\n", "operator.arm_at",
+                    "unknown key"},
         BadScenario{"nan_noise",
                     "[scenario]\nname = \"x\"\nvehicle = \"npsauv\"\nduration_s = 10.0\n" AUV_GOOD_FILES
                     "[noise]\neta_sigma = [0.0, nan, 0.0, 0.0, 0.0, 0.0]\n",
