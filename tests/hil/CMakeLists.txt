@@ -33,7 +33,11 @@ set_tests_properties(hil.vcan-run.selftest PROPERTIES LABELS hil TIMEOUT 300)
 # Issue 4 acceptance over vcan: the HIL test groups (tests/hil/hil_*.py, Python 3 stdlib). Each script runs
 # its host part (e.g. auv_offline), then its CAN part through vcan-run (one boot per group), then its checks.
 # Work files (logs, CSVs, summaries) stay in <build>/tests/hil/work/<group> for inspection.
-find_program(AUV_PYTHON3 NAMES python3 PATHS /usr/bin REQUIRED)
+# Debian's interpreter first (the tests use the standard library only; a pyenv shim costs processes in UML).
+find_program(AUV_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT AUV_PYTHON3)
+  find_program(AUV_PYTHON3 NAMES python3 REQUIRED)
+endif()
 add_subdirectory(${PROJECT_SOURCE_DIR}/tests/tools/alloc_count ${CMAKE_CURRENT_BINARY_DIR}/alloc_count)
 
 # The decoder written from the DBC alone: its self-check (CRC check value, round trips, the README table).
@@ -46,3 +50,23 @@ add_test(NAME hil.alloc_count.control
   COMMAND ${AUV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/alloc_control.py
           $<TARGET_FILE:auv_alloc_count> $<TARGET_FILE:AllocCountControl>)
 set_tests_properties(hil.alloc_count.control PROPERTIES LABELS "hil;unit" TIMEOUT 60)
+
+# The groups. Each is one CTest test with one vcan-run boot; TIMEOUT is above the script's own bounds.
+if(TARGET auv_fw AND TARGET auv_sim AND TARGET auv_offline)
+  set(AUV_HIL_GROUPS
+    lockstep   # a: lock-step HIL == auv_offline byte for byte; candump decoded from the DBC agrees
+    busload    # b: bus load from candump + canbusload vs config/can/README.md; free-running loop rate
+    replay     # c: canplayer replays a recorded navigation log into auv_fw alone
+    badinput   # d: cangen flood, bad CRC / DLC / counter / out-of-range frames while tracking
+    faults     # e: simulator killed, link down/up, e-stop and re-arm
+    txqueue    # f: full TX queue (txqueuelen 1 + tbf qdisc) never blocks the loop
+    noheap)    # g: no heap allocation in the loop thread of the real auv_fw (LD_PRELOAD counter)
+  foreach(group IN LISTS AUV_HIL_GROUPS)
+    add_test(NAME hil.${group}
+      COMMAND ${AUV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/hil_${group}.py
+              --fw $<TARGET_FILE:auv_fw> --sim $<TARGET_FILE:auv_sim> --offline $<TARGET_FILE:auv_offline>
+              --shim $<TARGET_FILE:auv_alloc_count> --source ${PROJECT_SOURCE_DIR}
+              --work ${CMAKE_CURRENT_BINARY_DIR}/work/${group})
+    set_tests_properties(hil.${group} PROPERTIES LABELS hil TIMEOUT 600)
+  endforeach()
+endif()

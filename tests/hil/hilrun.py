@@ -25,6 +25,8 @@ import threading
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+# The guest part runs under Debian's interpreter (a pyenv shim would cost extra processes inside UML).
+PYTHON = "/usr/bin/python3" if os.access("/usr/bin/python3", os.X_OK) else sys.executable
 sys.path.insert(0, HERE)
 import dbc  # noqa: E402
 
@@ -283,6 +285,7 @@ class Ctx:
         self.check = Check(os.path.basename(sys.argv[0]))
         self.guest_status = None
         self.guest_seconds = 0.0
+        self.reuse = args.reuse
 
     def path(self, name):
         return os.path.join(self.work, name)
@@ -290,10 +293,13 @@ class Ctx:
     def guest(self, vcan_args=(), timeout_s=240):
         """Run this script's guest part inside vcan-run; returns its exit status (0 = it ran to the end)."""
         argv = [os.path.join(HERE, "vcan-run"), "--timeout", str(timeout_s), *vcan_args, "--",
-                sys.executable, os.path.abspath(sys.argv[0]), "--phase", "guest", *self.args.passthrough]
+                PYTHON, os.path.abspath(sys.argv[0]), "--phase", "guest", *self.args.passthrough]
         t0 = time.time()
-        print(f"[{time.strftime('%H:%M:%S')}] vcan-run {' '.join(vcan_args)}", flush=True)
-        r = subprocess.run(argv, cwd=self.work)
+        if self.reuse:  # checks only, on the files of the previous run
+            r = subprocess.CompletedProcess(argv, 0)
+        else:
+            print(f"[{time.strftime('%H:%M:%S')}] vcan-run {' '.join(vcan_args)}", flush=True)
+            r = subprocess.run(argv, cwd=self.work)
         self.guest_seconds = time.time() - t0
         self.guest_status = r.returncode
         print(f"[{time.strftime('%H:%M:%S')}] guest part: exit {r.returncode} after {self.guest_seconds:.1f} s",
@@ -373,6 +379,7 @@ def main(host_fn, guest_fn, needs=("fw", "sim")):
     ap.add_argument("--shim", default="")
     ap.add_argument("--source", default=os.path.dirname(os.path.dirname(HERE)))
     ap.add_argument("--work", required=True)
+    ap.add_argument("--reuse", action="store_true", help="run no process: re-check the previous run's files")
     args = ap.parse_args()
     # Everything but --phase is passed on to the guest part (guest() adds --phase guest).
     pt = []
@@ -389,7 +396,7 @@ def main(host_fn, guest_fn, needs=("fw", "sim")):
         guest_fn(ctx)
         sys.exit(0)
     os.makedirs(ctx.work, exist_ok=True)
-    for f in os.listdir(ctx.work):
+    for f in [] if args.reuse else os.listdir(ctx.work):
         p = os.path.join(ctx.work, f)
         if os.path.isfile(p):
             os.remove(p)
