@@ -1,7 +1,7 @@
 # The README's two commands. Both install what is missing from Debian's packages (idempotent, a no-op
 # when all is there), configure, build and run. Everything else is plain CMake presets.
 #   make test   — the whole CTest suite (unit, closed loop, HIL over vcan; CI runs this)
-#   make demo   — the paper's experiment: closed loop on the NPS AUV, metrics table and plots
+#   make demo   — the paper's experiment offline and over CAN (auv_sim + auv_fw on vcan), metrics table, plots
 #   make bench  — Google Benchmark programs and the loop-jitter benchmark next to cyclictest (not part of make test)
 PRESET ?= release
 JOBS ?= $(shell nproc)
