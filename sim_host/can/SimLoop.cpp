@@ -9,6 +9,7 @@ namespace auv::sim {
 
 namespace {
 constexpr std::uint64_t kPeerPollNs = 10'000'000U;  //!< longest single wait while looking for the peer [ns]
+constexpr int kMaxStartDrains = 1024;  //!< bound of the start-up drain (× SimNode::kMaxFramesPerReceive frames)
 
 void line(std::string& out, const char* key, std::uint64_t v) {
   out += key;
@@ -98,7 +99,12 @@ bool SimLoop::waitForPeer(const std::atomic<bool>& stop) {
   const std::uint64_t t0 = clock_->nowNs();
   for (;;) {
     if (sim_->drainPending(0U) > 0) {
-      return true;  // start now: the controller has just sent, so it is waiting for a frame
+      // Empty the queue (bounded): a frame the controller sent before tick 0 — a Standby with NavTick 0
+      // while it has answered nothing yet — must not be taken for its answer to NavState 0. Then start at
+      // once: the controller has just sent, so it is waiting for a frame.
+      for (int i = 0; i < kMaxStartDrains && sim_->drainPending(0U) > 0; ++i) {
+      }
+      return true;
     }
     if (stop.load()) {
       end_ = SimLoopEnd::kStopped;
