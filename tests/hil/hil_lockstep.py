@@ -53,7 +53,7 @@ def guest(ctx):
     time.sleep(0.2)
     info["fw_rc"], info["fw_stopped"] = procs.stop(fw)
     time.sleep(0.3)
-    procs.stop(dump, timeout=5)
+    procs.stop_logger(dump)
     bus.close()
     ctx.save_guest(info)
 

@@ -152,6 +152,21 @@ class Procs:
         p.hil_out.close()
         return p.returncode, True
 
+    def stop_logger(self, p, timeout=15.0):
+        """Stop a logging process (candump) once its output has stopped growing: it has read everything
+        the kernel queued for it."""
+        path = os.path.join(self.work, p.hil_name + ".out")
+        deadline = time.time() + timeout
+        last = -1
+        while time.time() < deadline and p.poll() is None:
+            p.hil_out.flush()
+            size = os.path.getsize(path) if os.path.exists(path) else 0
+            if size == last:
+                break
+            last = size
+            time.sleep(0.3)
+        return self.stop(p, timeout=5)
+
     def stop_all(self):
         for p in self.procs:
             if p.poll() is None:
@@ -164,6 +179,7 @@ class Procs:
 
 
 # ---------------------------------------------------------------------------------------------------------
+SO_TIMESTAMP = getattr(socket, "SO_TIMESTAMP", 29)  # Linux asm-generic/socket.h (not exported by Python)
 _CANFD = struct.Struct("=IBBBB64s")
 _CAN = struct.Struct("=IB3x8s")
 CANFD_BRS = 0x01
@@ -171,7 +187,9 @@ CANFD_BRS = 0x01
 
 class Bus:
     """A raw CAN socket of the test itself (Python's AF_CAN): a monitor thread that records every frame
-    others send (kernel loopback), and send() for frames the test makes. Survives the link going down."""
+    others send (kernel loopback) with its kernel receive time (SO_TIMESTAMP, the clock of candump -L and
+    time.time()), and send() for frames the test makes. Survives the link going down. The thread may lag
+    behind the bus: compare frame times, not the order of arrival in this list, with the test's actions."""
 
     def __init__(self, ifname, record=True):
         self.ifname = ifname
@@ -183,6 +201,7 @@ class Bus:
         self.thread = None
         if record:
             self.rx = self._open()
+            self.rx.setsockopt(socket.SOL_SOCKET, SO_TIMESTAMP, 1)
             self.rx.settimeout(0.05)
             self.thread = threading.Thread(target=self._loop, daemon=True)
             self.thread.start()
@@ -197,13 +216,17 @@ class Bus:
     def _loop(self):
         while self.running:
             try:
-                raw = self.rx.recv(72)
+                raw, anc, _, _ = self.rx.recvmsg(72, 64)
             except socket.timeout:
                 continue
             except OSError:
                 time.sleep(0.01)  # ENETDOWN while the link is down: keep listening
                 continue
             t = time.time()
+            for level, kind, value in anc:  # the kernel's receive time (as candump's), not this thread's
+                if level == socket.SOL_SOCKET and kind == SO_TIMESTAMP and len(value) >= 16:
+                    sec, usec = struct.unpack("=qq", value[:16])
+                    t = sec + usec * 1e-6
             if len(raw) == 72:
                 can_id, length, flags, _, _, data = _CANFD.unpack(raw)
                 fd = True
@@ -223,9 +246,26 @@ class Bus:
         if fd is None:
             fd = len(data) > 8
         if fd:
-            self.tx.send(_CANFD.pack(can_id, len(data), CANFD_BRS, 0, 0, bytes(data).ljust(64, b"\0")))
+            raw = _CANFD.pack(can_id, len(data), CANFD_BRS, 0, 0, bytes(data).ljust(64, b"\0"))
         else:
-            self.tx.send(_CAN.pack(can_id, len(data), bytes(data).ljust(8, b"\0")))
+            raw = _CAN.pack(can_id, len(data), bytes(data).ljust(8, b"\0"))
+        for attempt in range(3):
+            try:
+                self.tx.send(raw)
+                return
+            except OSError:  # a link down/up leaves ENETDOWN pending on the socket: reported once, then fine
+                if attempt == 2:
+                    raise
+                time.sleep(0.01)
+
+    def dump(self, path):
+        """The recording as a candump -L style log (host receive times, not kernel timestamps)."""
+        with self.lock:
+            frames = list(self.frames)
+        with open(path, "w", encoding="utf-8") as f:
+            for ts, can_id, data, fd in frames:
+                body = f"#{5 if fd else 0:X}{data.hex().upper()}" if fd else data.hex().upper()
+                f.write(f"({ts:.6f}) {self.ifname} {can_id:03X}#{body}\n")
 
     def count(self):
         with self.lock:
@@ -256,6 +296,20 @@ class Bus:
                 if f[1] == can_id:
                     return f
         return None
+
+
+def candump_drops(path):
+    """Frames candump reported as dropped (its -d DROPCOUNT lines: the socket buffer overflowed)."""
+    total = 0
+    with open(path, encoding="utf-8", errors="replace") as f:
+        for line in f:
+            if line.startswith("DROPCOUNT"):
+                m = line.split("total drops")
+                try:
+                    total = max(total, int(m[1].strip(" )\n")))
+                except (IndexError, ValueError):
+                    total += 1
+    return total
 
 
 def nav_tick(d, frame):
@@ -330,7 +384,10 @@ class Ctx:
         return procs.start(name, argv)
 
     def start_candump(self, procs, name="can"):
-        return procs.start(name + "dump", ["candump", "-L", self.ifname]), self.path(name + "dump.out")
+        """candump -L with an 8 MiB socket buffer (-r; UML reads slowly) and drop reporting (-d: lines
+        "DROPCOUNT: ..." in the log, which parse_candump skips and candump_drops counts)."""
+        argv = ["candump", "-L", "-d", "-r", str(8 << 20), self.ifname]
+        return procs.start(name + "dump", argv), self.path(name + "dump.out")
 
 
 def wait_fw_ready(ctx, bus, fw, timeout=60.0):
