@@ -253,6 +253,12 @@ def host(ctx):
     t.expect(not foreign, f"no ThrusterCmd answers a NavTick the simulator did not send: {foreign[:5]}")
     # Out of range -> fault (NavInvalid) -> re-arm -> run completes.
     t.expect(info.get("fault_seen"), "the out-of-range NavState faults auv_fw (ControllerStatus fault)")
+    fault_flags = {d["ControllerStatus"].decode(f.data)["_raw"]["FaultFlags"] for f in frames
+                   if f.can_id == 0x300 and f.ts > info.get("oor_t", 0) and
+                   d["ControllerStatus"].decode(f.data)["State"] == hilrun.STATE_FAULT}
+    t.expect(fault_flags and all(x & hilrun.REASON_NAV_INVALID for x in fault_flags),
+             f"the fault's ControllerStatus.FaultFlags carry NavInvalid (bit 9), seen "
+             f"{sorted(hex(x) for x in fault_flags)}")
     t.expect(hilrun.kv_int(s, "faults") == 1, f"summary faults = 1 (the out-of-range sample only; the bad-CRC "
                                               f"EStop did not stop), got {s.get('faults')}")
     t.expect(hilrun.kv_int(s, "estops") == 0, f"summary estops = 0 (an EStop with a bad CRC is not an EStop), "
