@@ -24,6 +24,11 @@ class ControlLaw {
   /// at eta and any adaptive state returns to its configured initial value. Allocation-free. False if the
   /// law cannot run (it then stays unusable and the node faults).
   [[nodiscard]] virtual bool reset(const core::Vector6& eta) = 0;
+
+  /// Thrusters the ESCs report as faulted (bit i = slot i): they get no thrust and the others carry the
+  /// wrench; a cleared bit returns the thruster. Kept across reset(). Allocation-free. Default: ignored (a
+  /// law without an allocator of its own).
+  virtual void setFaultedThrusters(std::uint8_t mask) { static_cast<void>(mask); }
 };
 
 /// The firmware's law: the control core as configured (ControllerMode kNn or kPd).
@@ -34,8 +39,17 @@ class CoreControlLaw final : public ControlLaw {
     params_ = params;
     return core_.init(params_, initial_eta);
   }
-  /// Re-initialises the core (reference at eta, weights from the configured seed). Fixed-size: no heap.
-  [[nodiscard]] bool reset(const core::Vector6& eta) override { return core_.init(params_, eta); }
+  /// Re-initialises the core (reference at eta, weights from the configured seed), keeping the faulted
+  /// thrusters out. Fixed-size: no heap.
+  [[nodiscard]] bool reset(const core::Vector6& eta) override {
+    const bool ok = core_.init(params_, eta);
+    applyFaulted();
+    return ok;
+  }
+  void setFaultedThrusters(std::uint8_t mask) override {
+    faulted_ = mask;
+    applyFaulted();
+  }
   [[nodiscard]] const core::CoreOutput& step(const core::Measurement& measurement, std::uint64_t tick) override {
     return core_.step(measurement, tick);
   }
@@ -43,8 +57,15 @@ class CoreControlLaw final : public ControlLaw {
   [[nodiscard]] const core::ControlCore& core() const { return core_; }
 
  private:
+  void applyFaulted() {
+    for (int i = 0; i < core::kMaxThrusters; ++i) {
+      core_.setThrusterEnabled(i, ((faulted_ >> i) & 1U) == 0U);
+    }
+  }
+
   core::CoreParams params_{};
   core::ControlCore core_{};
+  std::uint8_t faulted_ = 0U;
 };
 
 }  // namespace auv::app

@@ -1,9 +1,10 @@
 // ControllerNode.cpp — see ControllerNode.hpp.
 //
-// EscFeedback is decoded, validated and counted, and the newest message is kept for telemetry, but the node
-// does not yet act on its fault mask (taking a thruster out of the allocation on an ESC fault is a policy
-// decision — how many faulted reports, re-enable rules — left for its own change; the allocator already
-// supports run-time removal, ControlCore::setThrusterEnabled).
+// EscFeedback: every valid report's fault mask is handed to the law when it changes (ControlLaw::
+// setFaultedThrusters): a faulted thruster leaves the allocation on the iteration the report arrives and the
+// others carry the wrench; a report with the bit cleared brings it back. A stale or missing report changes
+// nothing (ESCs that do not report keep every thruster in; a fault stays latched until a valid report clears
+// it). Losing so many thrusters that the wrench cannot be produced is the core's kFaultNoThrusters → fault.
 #include "app/ControllerNode.hpp"
 
 namespace auv::app {
@@ -74,8 +75,12 @@ void ControllerNode::drain(std::uint64_t now_ns) {
         break;
       }
       case protocol::EscFeedbackCodec::kId:
-        if (esc_rx_.onFrame(frame, now_ns) == protocol::RxResult::kAccepted) {
-          static_cast<void>(esc_rx_.latest(now_ns, esc_));
+        if (esc_rx_.onFrame(frame, now_ns) == protocol::RxResult::kAccepted &&
+            esc_rx_.latest(now_ns, esc_) == protocol::Freshness::kFresh && esc_.fault_mask != faulted_mask_) {
+          // A valid report changed the set of faulted thrusters: the allocation drops or regains them now.
+          faulted_mask_ = esc_.fault_mask;
+          law_->setFaultedThrusters(faulted_mask_);
+          ++stats_.esc_fault_changes;
         }
         break;
       default:

@@ -74,6 +74,7 @@ struct ControllerNodeStats {
   hal::TxCounters tx{};                //!< sends that were dropped (queue full) or refused (link down)
   std::uint32_t rx_unknown_id = 0U;    //!< frames that are none of ours (also in status rx summary)
   std::uint32_t rx_drain_limit = 0U;   //!< iterations that stopped reading at kMaxFramesPerTick
+  std::uint32_t esc_fault_changes = 0U;  //!< EscFeedback fault-mask changes handed to the law
 };
 
 class ControllerNode {
@@ -93,8 +94,10 @@ class ControllerNode {
   [[nodiscard]] const protocol::RxCounters& operatorCounters() const { return op_rx_.counters(); }
   [[nodiscard]] const protocol::RxCounters& escCounters() const { return esc_rx_.counters(); }
   [[nodiscard]] const ControllerNodeStats& stats() const { return stats_; }
-  /// The newest EscFeedback (zero until one arrived). Reported, not acted on (see ControllerNode.cpp).
+  /// The newest EscFeedback (zero until one arrived); its fault mask is acted on (see ControllerNode.cpp).
   [[nodiscard]] const protocol::EscFeedbackMsg& escFeedback() const { return esc_; }
+  /// Thrusters currently out of the allocation because their ESC reported a fault (bit i = slot i).
+  [[nodiscard]] std::uint8_t faultedThrusters() const { return faulted_mask_; }
 
   static constexpr int kMaxFramesPerTick = 64;  //!< bound of the receive loop per iteration
 
@@ -113,6 +116,7 @@ class ControllerNode {
   protocol::AliveCounter cmd_counter_{};
   protocol::AliveCounter status_counter_{};
   protocol::EscFeedbackMsg esc_{};
+  std::uint8_t faulted_mask_ = 0U;
 
   // Per-iteration receive results (drain → supervisor).
   bool nav_new_ = false;

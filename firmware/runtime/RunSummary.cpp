@@ -49,6 +49,8 @@ std::string formatSummary(const RunSummaryInput& in) {
     << "op_rejected=" << op.bad_length + op.bad_crc + op.counter_jump + op.out_of_range << "\n"
     << "esc_accepted=" << esc.accepted << "\n"
     << "esc_rejected=" << esc.bad_length + esc.bad_crc + esc.counter_jump + esc.out_of_range << "\n"
+    << "esc_fault_changes=" << n.stats().esc_fault_changes << "\n"
+    << "esc_faulted_mask=" << static_cast<unsigned>(n.faultedThrusters()) << "\n"
     << "status_sent=" << n.stats().status_sent << "\n"
     << "tx_would_block=" << n.stats().tx.would_block << "\n"
     << "tx_errors=" << n.stats().tx.errors << "\n"

@@ -4,6 +4,7 @@
 // transport rejects that never reach the law, repeated samples, status frames and free-running stepping.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "app/ControllerNode.hpp"
@@ -375,6 +376,50 @@ TEST(ControllerNode, ShippedFirmwareConfigArmsAndEngagesTheRealCore) {
   EXPECT_EQ(answers[49].readiness, protocol::ThrusterReadiness::kStandby);
   EXPECT_EQ(answers[59].readiness, protocol::ThrusterReadiness::kEngaged);
   EXPECT_GT(answers[59].command.cwiseAbs().maxCoeff(), 1e-3) << "an offset pose must produce thrust";
+}
+
+TEST(ControllerNode, AnEscFaultTakesTheThrusterOutAndAClearedReportBringsItBack) {
+  const config::Loaded<config::FirmwareConfig> fw =
+      config::loadFirmware(std::string(AUV_CONFIG_DIR) + "/firmware/npsauv_paper.toml");
+  ASSERT_TRUE(fw.ok());
+  CoreControlLaw law;
+  ASSERT_TRUE(law.init(fw.value->core, fw.value->initial_eta));
+  Peer peer;
+  ControllerNode node(peer.node_port, law, fw.value->nodeConfig(config::LoopTiming::kLockStep));
+  LoopTiming timing{};
+  protocol::AliveCounter esc_counter;
+  auto esc = [&](std::uint8_t mask) {
+    protocol::EscFeedbackMsg m;
+    m.fault_mask = mask;
+    hal::CanFrame f{};
+    ASSERT_NE(protocol::EscFeedbackCodec::encode(m, esc_counter.next(), f), protocol::EncodeStatus::kNonFinite);
+    peer.raw(f);
+  };
+  core::Vector6 off;
+  off << 0.5, 0.3, -0.2, 0.0, 0.0, 0.1;
+  std::vector<protocol::ThrusterCmdMsg> answers;
+  for (std::uint32_t k = 0; k < 90; ++k) {
+    if (k == 0) peer.op(protocol::OperatorCommand::kDisarm);
+    if (k == 50) peer.op(protocol::OperatorCommand::kArm);
+    if (k == 60) esc(0x01U);  // thruster 0 faulted
+    if (k == 75) esc(0x00U);  // and back
+    peer.nav(k, k >= 51 ? off : core::Vector6::Zero());
+    peer.bus.setTimeNs(k * kMs);
+    timing.last_iteration_done_ns = k * kMs;
+    static_cast<void>(node.tick(k * kMs, timing));
+    peer.collect();
+    ASSERT_EQ(peer.cmds.size(), 1U);
+    answers.push_back(peer.cmds[0]);
+  }
+  EXPECT_GT(std::abs(answers[59].command[0]), 1e-3) << "before the fault thruster 0 works";
+  for (std::uint32_t k = 60; k < 75; ++k) {
+    EXPECT_EQ(answers[k].command[0], 0.0) << "tick " << k << ": a faulted thruster gets nothing";
+    EXPECT_EQ(answers[k].readiness, protocol::ThrusterReadiness::kEngaged) << "the other seven carry on";
+  }
+  EXPECT_GT(answers[70].command.cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_GT(std::abs(answers[89].command[0]), 1e-3) << "a cleared report returns the thruster";
+  EXPECT_EQ(node.stats().esc_fault_changes, 2U);
+  EXPECT_EQ(node.faultedThrusters(), 0U);
 }
 
 }  // namespace
