@@ -67,6 +67,8 @@ if(TARGET auv_fw AND TARGET auv_sim AND TARGET auv_offline)
               --fw $<TARGET_FILE:auv_fw> --sim $<TARGET_FILE:auv_sim> --offline $<TARGET_FILE:auv_offline>
               --shim $<TARGET_FILE:auv_alloc_count> --source ${PROJECT_SOURCE_DIR}
               --work ${CMAKE_CURRENT_BINARY_DIR}/work/${group})
-    set_tests_properties(hil.${group} PROPERTIES LABELS hil TIMEOUT 600)
+    # One group at a time (ctest -j): parallel UML guests on a 2-core machine stretch the lock-step and
+    # fault timings the groups measure.
+    set_tests_properties(hil.${group} PROPERTIES LABELS hil TIMEOUT 600 RESOURCE_LOCK auv_hil_uml)
   endforeach()
 endif()

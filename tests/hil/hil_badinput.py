@@ -14,9 +14,10 @@ operator (Disarm at tick 1, Arm at tick 30). While armed:
     simulator's latest frame, counter + 8, CRC right), an EscFeedback with a bad CRC.
 Then, out of range: the NavState wire format is fixed-point int32 and cannot carry NaN or Inf; the wire's
 "non-finite" is a raw value outside the DBC range (README: the encoder saturates, the decoder rejects),
-e.g. INT32_MIN. Two pairs are sent through the test's socket (back to back: the first frame of a pair
-jumps the counter and re-syncs the channel, the second then passes the counter check and reaches the range
-check): PosX raw 1 000 000 001 (just beyond ±100 km) and VelU raw INT32_MIN. Out-of-range navigation is
+e.g. INT32_MIN. Pairs are sent through the test's socket (back to back: the first frame of a pair jumps
+the counter and re-syncs the channel, the second then passes the counter check and reaches the range
+check; a pair is repeated until ControllerStatus.RxOutOfRange shows it counted): PosX raw 1 000 000 001
+(just beyond ±100 km) and VelU raw INT32_MIN. Out-of-range navigation is
 invalid navigation, so auv_fw faults (SPEC §5: invalid navigation -> zero thrust, re-arm required); the
 test re-arms (Disarm, Arm) and the run goes on to the end.
 Checks (host):
@@ -71,6 +72,22 @@ def oor_pair(ctx, bus, signal, raw):
         bus.send(0x110, nav.encode(v, (c + step) & 0x0F, raw=True), fd=True)
 
 
+def oor_counted(ctx, bus, signal, raw, target, info):
+    """Send out-of-range pairs until ControllerStatus.RxOutOfRange reaches target (the simulator's next
+    frame can slip between the two frames of a pair, or the monitor's latest counter be old: then the
+    second frame is a counter jump, not a range reject). At most 5 pairs."""
+    d = ctx.dbc
+    for attempt in range(5):
+        t_send = time.time()
+        oor_pair(ctx, bus, signal, raw)
+        r = bus.wait_for(lambda f: f[1] == 0x300 and f[0] > t_send + 0.05, 10)
+        info.setdefault("oor_pairs", []).append(signal)
+        if r and d["ControllerStatus"].decode(r[0][2])["_raw"]["RxOutOfRange"] >= target:
+            return True
+        time.sleep(0.05)
+    return False
+
+
 def guest(ctx):
     procs = hilrun.Procs(ctx.work)
     bus = hilrun.Bus(ctx.ifname)
@@ -117,11 +134,11 @@ def guest(ctx):
     r = bus.wait_for(lambda f: f[1] == 0x300 and f[0] > t_chk, 20)
     info["state_after_flood"] = hilrun.status_state(d, r[0]) if r else None
     info["oor_t"] = time.time()
-    oor_pair(ctx, bus, "PosX", OOR_POSX_RAW)
+    info["oor1_counted"] = oor_counted(ctx, bus, "PosX", OOR_POSX_RAW, 1, info)
     info["fault_seen"] = bus.wait_for(lambda f: f[1] == 0x300 and f[0] > info["oor_t"] and
                                       hilrun.status_state(d, f) == hilrun.STATE_FAULT, 20) is not None
     time.sleep(0.2)
-    oor_pair(ctx, bus, "VelU", INT32_MIN)
+    info["oor2_counted"] = oor_counted(ctx, bus, "VelU", INT32_MIN, 2, info)
     time.sleep(0.3)
     t_dis = op.send(hilrun.CMD_DISARM, via="socket")
     bus.wait_for(lambda f: f[1] == 0x300 and f[0] > t_dis and hilrun.status_state(d, f) == hilrun.STATE_DISARMED,
@@ -252,6 +269,9 @@ def host(ctx):
     foreign = sorted(answered - set(nav_ts) - {0})
     t.expect(not foreign, f"no ThrusterCmd answers a NavTick the simulator did not send: {foreign[:5]}")
     # Out of range -> fault (NavInvalid) -> re-arm -> run completes.
+    t.expect(info.get("oor1_counted") and info.get("oor2_counted"),
+             f"ControllerStatus.RxOutOfRange counted the PosX and the VelU = INT32_MIN frames (pairs sent: "
+             f"{info.get('oor_pairs')})")
     t.expect(info.get("fault_seen"), "the out-of-range NavState faults auv_fw (ControllerStatus fault)")
     fault_flags = {d["ControllerStatus"].decode(f.data)["_raw"]["FaultFlags"] for f in frames
                    if f.can_id == 0x300 and f.ts > info.get("oor_t", 0) and
