@@ -69,6 +69,7 @@ int main(int argc, char** argv) {
   double answer_timeout_s = 0.1;
   double give_up_s = 5.0;
   double peer_wait_s = 5.0;
+  double arm_at_s = -1.0;
   app.add_option("-s,--scenario", scenario_path, "scenario TOML (config/scenarios/*.toml)")->required();
   app.add_option("-i,--interface", interface, "CAN interface (default: the firmware config's [can] interface)");
   app.add_option("--mode", mode_name, "lockstep (deterministic HIL) or realtime (1 kHz)")
@@ -79,6 +80,8 @@ int main(int argc, char** argv) {
   app.add_option("--operator", operator_name, "auto: send EStopArm Disarm at tick 0 and Arm at [operator] "
                                               "arm_at_s; none: send no EStopArm")
       ->check(CLI::IsMember({"auto", "none"}));
+  app.add_option("--arm-at-s", arm_at_s, "override [operator] arm_at_s [s] (e.g. later on a slow host in real time)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--summary", summary_path, "write the key=value run summary here at the end");
   app.add_option("--answer-timeout-s", answer_timeout_s, "lock-step: resend NavState after this wall time [s]")
       ->check(CLI::Range(1e-4, 60.0));
@@ -102,6 +105,15 @@ int main(int argc, char** argv) {
     sc.operator_enabled = false;
   }
   const double dt = sc.dt();
+  if (arm_at_s > 0.0) {
+    sc.arm_at_s = arm_at_s;
+    const std::uint64_t earliest = static_cast<std::uint64_t>(sc.firmware.boot_fresh_samples) + 1U;
+    if (sc.armTick() < earliest) {
+      std::cerr << "error: --arm-at-s: must be >= (boot_fresh_samples + 1) * dt = "
+                << static_cast<double>(earliest) * dt << " s, got " << arm_at_s << "\n";
+      return 1;
+    }
+  }
   const double run_s = duration_s > 0.0 ? duration_s : sc.duration_s;
   if (sc.operator_enabled && sc.arm_at_s >= run_s) {
     std::cerr << "warning: the run (" << run_s << " s) ends before [operator] arm_at_s (" << sc.arm_at_s
