@@ -197,7 +197,7 @@ def standby_zeros(dec):
 
 def check_kill(ctx, info, t):
     d = ctx.dbc
-    margin = 0.05 if ctx.backend == "host" else 0.25
+    margin = 0.05 if info.get("backend") == "host" else 0.25
     t.expect(info.get("kill_armed"), "kill: auv_fw armed (ControllerStatus armed) before the kill")
     t.expect(info.get("kill_fw_alive"), "kill: auv_fw still running 1 s after the fault (no crash)")
     t.expect(info.get("kill_fw_rc") == 0 and info.get("kill_fw_stopped"),

@@ -33,7 +33,7 @@ ARM_AT_TICK = 300  # the test is the operator of the recorded run: Disarm at tic
 # several new samples in one iteration answers the newest only, and counts one fresh tick for the boot
 # rule (10 fresh ticks) — hence the Arm at tick 300, not the auto operator's tick 50. The share of samples
 # answered is therefore a property of canplayer's pacing: bounded below by 25 % under UML, 95 % on a host.
-ANSWERED_MIN = 0.95 if os.environ.get("AUV_HIL_BACKEND") == "host" else 0.25
+ANSWERED_MIN = {"host": 0.95, "uml": 0.25}
 
 
 def guest(ctx):
@@ -109,8 +109,9 @@ def host(ctx):
     answered = [k for k in set(ticks_in) if k in answers]
     frac = len(answered) / max(1, len(set(ticks_in)))
     t.note(f"replay: {len(answered)} of {len(set(ticks_in))} replayed samples answered ({frac * 100:.1f} %)")
-    t.expect(frac >= ANSWERED_MIN, f"auv_fw answers the replayed samples (ThrusterCmd with their NavTick) ≥ "
-                                   f"{ANSWERED_MIN * 100:.0f} %, got {frac * 100:.1f} %")
+    least = ANSWERED_MIN.get(info.get("backend"), ANSWERED_MIN["uml"])
+    t.expect(frac >= least, f"auv_fw answers the replayed samples (ThrusterCmd with their NavTick) ≥ "
+                            f"{least * 100:.0f} % ({info.get('backend')}), got {frac * 100:.1f} %")
     foreign = sorted(set(answers) - set(ticks_in))
     t.expect(not foreign, f"replay: ThrusterCmds carry replayed NavTicks only, others: {foreign[:5]}")
     engaged = [k for f in rep if f.can_id == 0x100 for c in [d["ThrusterCmd"].decode(f.data)]
