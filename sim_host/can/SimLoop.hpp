@@ -11,6 +11,10 @@
 // ControllerStatus frame), so the operator's Disarm at tick 0 and NavState 0 are not sent into the void;
 // then it starts at once, while the controller is between two of its own sends.
 // Stop: the caller's flag (set from a signal handler) is checked every tick and every wait.
+// What lock-step needs from the controller: every ThrusterCmd with NavTick k is its answer to NavState k.
+// A controller that, before it has answered any sample, sends Standby frames with NavTick 0 makes the
+// answer to tick 0 ambiguous: the start-up drain narrows that window but cannot close it (if such a frame
+// is taken for the answer, NavState 1 follows early and the controller may read 0 and 1 in one iteration).
 #pragma once
 
 #include <atomic>

@@ -2,6 +2,7 @@
 #include "sim_host/offline/Scenario.hpp"
 
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 
@@ -44,6 +45,13 @@ constexpr std::array<config::EnumName<CurrentMode>, 2> kCurrentModes{
     {{"constant", CurrentMode::kConstant}, {"gauss_markov", CurrentMode::kGaussMarkov}}};
 constexpr std::array<config::EnumName<ControllerKind>, 3> kControllers{
     {{"nn", ControllerKind::kNn}, {"pd", ControllerKind::kPd}, {"ct", ControllerKind::kCt}}};
+
+/// Shortest round-trip decimal of v (for messages: "0.011", not "0.011000").
+std::string shortest(double v) {
+  char buf[32];
+  const std::to_chars_result r = std::to_chars(buf, buf + sizeof(buf), v);
+  return std::string(buf, r.ptr);
+}
 
 std::string resolve(const std::string& scenario_file, const std::string& relative) {
   const std::filesystem::path p(relative);
@@ -217,13 +225,13 @@ config::Loaded<Scenario> loadScenario(const std::string& path) {
     const std::uint64_t earliest = static_cast<std::uint64_t>(sc.firmware.boot_fresh_samples) + 1U;
     if (sc.armTick() < earliest) {
       errors.push_back({path, "operator.arm_at_s",
-                        "must be >= (boot_fresh_samples + 1) * dt = " + std::to_string(static_cast<double>(earliest) * dt) +
-                            " s (the firmware is still booting before that), got " + std::to_string(sc.arm_at_s) +
+                        "must be >= (boot_fresh_samples + 1) * dt = " + shortest(static_cast<double>(earliest) * dt) +
+                            " s (the firmware is still booting before that), got " + shortest(sc.arm_at_s) +
                             arm_line});
     } else if (sc.arm_at_s >= sc.duration_s) {
       errors.push_back({path, "operator.arm_at_s",
                         "must be shorter than scenario.duration_s (the law would never run), got " +
-                            std::to_string(sc.arm_at_s) + arm_line});
+                            shortest(sc.arm_at_s) + arm_line});
     }
   }
   return config::Loaded<Scenario>::fromParts(std::move(sc), std::move(errors));
