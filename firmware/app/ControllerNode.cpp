@@ -173,8 +173,10 @@ const NodeTelemetry& ControllerNode::tick(std::uint64_t now_ns, const LoopTiming
       command = decision.engage ? last_answer_ : core::ThrusterVector::Zero();
       readiness = decision.engage ? last_answer_readiness_ : protocol::ThrusterReadiness::kStandby;
       sendCommand(command, nav.tick, readiness);
-    } else if (!decision.engage) {
-      sendCommand(command, last_answered_tick_, readiness);  // keep the ESCs in Standby between samples
+    } else if (!decision.engage && have_answered_) {
+      // Keep the ESCs in Standby between samples. Not before the first answer: a Standby carrying NavTick 0
+      // then would read as the answer to sample 0 (the simulator finds us by ControllerStatus instead).
+      sendCommand(command, last_answered_tick_, readiness);
     }
   } else {
     sendCommand(command, fresh ? nav.tick : last_answered_tick_, readiness);

@@ -9,7 +9,8 @@
 //                 and the law's tick is the sample's tick, so a run is reproducible bit for bit whatever the
 //                 wall-clock timing. Every new sample is answered by exactly one ThrusterCmd carrying its
 //                 NavTick (Engaged when armed, else Standby zeros): the simulator waits for that answer.
-//                 An iteration without a new sample sends nothing while armed, Standby zeros otherwise.
+//                 An iteration without a new sample sends nothing while armed, Standby zeros otherwise
+//                 (after the first answer only, so a Standby can never be mistaken for the answer to sample 0).
 //   free-running  the caller runs one iteration per 1 kHz period; the law steps every iteration with the
 //                 newest fresh sample (zero-order hold of the navigation), the law's tick is the iteration
 //                 count, and a ThrusterCmd goes out every iteration.

@@ -153,6 +153,22 @@ TEST(ControllerNode, EverySampleIsAnsweredOnceWithItsTickAndStandbyUntilArmed) {
   EXPECT_EQ(r.node.supervisor().state(), SupervisorState::kDisarmed) << "boot ends after 10 fresh samples";
 }
 
+TEST(ControllerNode, LockStepSendsNoThrusterCmdBeforeTheFirstSampleOnlyStatus) {
+  Rig r;
+  std::size_t status = 0U;
+  for (std::uint64_t now = 0; now < 30 * kMs; now += kMs) {
+    r.iterate(now);
+    EXPECT_TRUE(r.peer.cmds.empty()) << "a Standby with NavTick 0 would read as the answer to sample 0";
+    status += r.peer.status.size();
+  }
+  EXPECT_EQ(status, 3U) << "the heartbeat still goes out (the simulator finds the controller by it)";
+  r.sample(0);
+  ASSERT_EQ(r.peer.cmds.size(), 1U);
+  EXPECT_EQ(r.peer.cmds[0].nav_tick, 0U);
+  r.iterate(31 * kMs);
+  EXPECT_EQ(r.peer.cmds.size(), 1U) << "after the first answer, Standby keeps going out between samples";
+}
+
 TEST(ControllerNode, ArmsOnADisarmArmEdgeResetsTheLawAtThatSampleAndEngages) {
   Rig r;
   core::Vector6 pose;
