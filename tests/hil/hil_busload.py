@@ -4,7 +4,7 @@ documented bus load"), and the free-running loop rate.
 
 Bus (vcan-run): candump -L and canbusload <if>@1000000 (worst-case bit stuffing, its default) listen while
 auv_sim runs in real time (1 kHz absolute deadlines, --operator none) and auv_fw free-running (1 kHz) for
-RUN_S; the test plays the operator console and sends EStopArm (Disarm) every 100 ms as the DBC says.
+RUN_S (auv_fw a little longer, see FW_EXTRA_S); the test plays the operator console and sends EStopArm (Disarm) every 100 ms as the DBC says.
 
 What canbusload measures (can-utils 2020.11, Debian 12): it opens CAN_RAW without CAN_RAW_FD_FRAMES, so
 the kernel never hands it a CAN FD frame; it counts classic frames only, each as its worst-case stuffed
@@ -23,7 +23,7 @@ our schedule only EStopArm is classic. So the test checks:
      so 10 % only covers the window edges and EStopArm, whose 0.09 % share is wall-clock paced. The raw
      load must not exceed the documented one by more than 10 % (the schedule never runs faster than 1 kHz).
      ControllerStatus/ThrusterCmd and EscFeedback/NavState must be 1/10 within ±10 %.
-  4. auv_fw's summary: iterations + overruns = RUN_S x 1000 within ±10 % (every period is run or counted
+  4. auv_fw's summary: iterations + overruns = its --duration-s x 1000 within ±10 % (every period is run or counted
      as skipped: the absolute-deadline loop) and the overruns key is reported. On a host vcan
      (AUV_HIL_BACKEND=host) the tighter real-time checks run as well: iterations within ±2 % of 1000/s,
      ThrusterCmd and NavState rates within ±5 % of 1 kHz, raw load within ±10 % of 27.7 %.
@@ -38,6 +38,10 @@ import dbc  # noqa: E402
 import hilrun  # noqa: E402
 
 RUN_S = 5.0
+# auv_fw runs longer than the simulator: auv_sim (realtime) waits for a controller frame and then drains its
+# queue for up to 1024 rounds before tick 0, which against a free-running controller takes ~5 s in UML.
+# The load is measured over the time both send (first to last frame of the later starter / earlier ender).
+FW_EXTRA_S = 7.0
 
 
 def guest(ctx):
@@ -46,7 +50,7 @@ def guest(ctx):
     dump, _ = ctx.start_candump(procs)
     load = procs.start("canbusload", ["canbusload", f"{ctx.ifname}@{ctx.dbc.nominal_bps}"])
     time.sleep(0.3)
-    fw = ctx.start_fw(procs, timing="free_running", extra=["--duration-s", str(RUN_S + 1.0)])
+    fw = ctx.start_fw(procs, timing="free_running", extra=["--duration-s", str(RUN_S + FW_EXTRA_S)])
     info = {"fw_ready": hilrun.wait_fw_ready(ctx, bus, fw)}
     sim = ctx.start_sim(procs, RUN_S, mode="realtime", operator="none")
     op = hilrun.EStopArmSender(ctx, bus)
@@ -58,7 +62,7 @@ def guest(ctx):
         n += 1
         time.sleep(max(0.0, t0 + n * 0.1 - time.time()))
     info["sim_rc"] = procs.wait(sim, 30)
-    info["fw_rc"] = procs.wait(fw, 30)
+    info["fw_rc"] = procs.wait(fw, FW_EXTRA_S + 30)
     info["fw_exited_itself"] = info["fw_rc"] is not None
     if info["fw_rc"] is None:
         info["fw_rc"], _ = procs.stop(fw)
@@ -84,7 +88,14 @@ def host(ctx):
     navs = [f for f in frames if f.can_id == 0x110]
     if not t.expect(len(navs) > 100, f"NavState frames in the candump log (> 100), got {len(navs)}"):
         return
-    a, b = navs[0].ts, navs[-1].ts
+    cmds = [f for f in frames if f.can_id == 0x100]
+    if not t.expect(len(cmds) > 100, f"ThrusterCmd frames in the candump log (> 100), got {len(cmds)}"):
+        return
+    a, b = max(navs[0].ts, cmds[0].ts), min(navs[-1].ts, cmds[-1].ts)
+    if not t.expect(b - a > 1.0, f"auv_fw and auv_sim both on the bus for > 1 s, overlap {b - a:.2f} s "
+                                 f"(NavState {navs[0].ts:.2f}..{navs[-1].ts:.2f}, ThrusterCmd "
+                                 f"{cmds[0].ts:.2f}..{cmds[-1].ts:.2f})"):
+        return
     win = [f for f in frames if a <= f.ts <= b]
     span = b - a
     by = {}
@@ -118,6 +129,7 @@ def host(ctx):
             norm += rates[name] * (1000.0 / rates[base[name]]) * tt
         else:  # EStopArm: wall-clock paced by the test at the documented 10 Hz
             norm += rates.get(name, 0.0) * tt
+    t.note(f"auv_sim's first NavState {navs[0].ts - cmds[0].ts:.2f} s after auv_fw's first frame")
     t.note(f"window {span:.2f} s; rates [1/s]: " + ", ".join(f"{n} {r:.0f}" for n, r in rates.items()))
     t.note(f"bus load: documented {doc_total * 100:.2f} %, measured {raw * 100:.2f} % at the achieved rates, "
            f"normalised to 1 kHz {norm * 100:.2f} %")
@@ -155,8 +167,8 @@ def host(ctx):
     # 4. the free-running loop.
     s = hilrun.read_kv(ctx.path("fw.summary")) if os.path.exists(ctx.path("fw.summary")) else {}
     it, ov = hilrun.kv_int(s, "iterations"), hilrun.kv_int(s, "overruns")
-    periods = (RUN_S + 1.0) * 1000
-    t.note(f"auv_fw free-running {RUN_S + 1.0:.0f} s: iterations {it}, overruns {ov}, worst_step_us "
+    periods = (RUN_S + FW_EXTRA_S) * 1000
+    t.note(f"auv_fw free-running {RUN_S + FW_EXTRA_S:.0f} s: iterations {it}, overruns {ov}, worst_step_us "
            f"{s.get('worst_step_us')}, worst_wake_latency_us {s.get('worst_wake_latency_us')}")
     t.expect("overruns" in s, "the summary reports overruns")
     t.expect(abs((it + ov) / periods - 1) <= 0.10, f"iterations + overruns = {periods:.0f} periods ±10 % "
