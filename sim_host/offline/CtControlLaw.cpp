@@ -16,7 +16,16 @@ bool CtControlLaw::init(const core::CoreParams& params, const core::Vector6& ini
 bool CtControlLaw::reset(const core::Vector6& eta) {
   reference_.init(params_.reference, eta);
   out_ = core::CoreOutput{};
-  return allocator_.init(params_.thrusters, params_.allocation);
+  const bool ok = allocator_.init(params_.thrusters, params_.allocation);
+  setFaultedThrusters(faulted_);
+  return ok;
+}
+
+void CtControlLaw::setFaultedThrusters(std::uint8_t mask) {
+  faulted_ = mask;
+  for (int i = 0; i < core::kMaxThrusters; ++i) {
+    allocator_.setThrusterEnabled(i, ((faulted_ >> i) & 1U) == 0U);
+  }
 }
 
 const core::CoreOutput& CtControlLaw::step(const core::Measurement& measurement, std::uint64_t tick) {

@@ -19,6 +19,8 @@ class CtControlLaw final : public app::ControlLaw {
   /// Start afresh (the node arms): the reference rests at eta, the allocator's rate-limit memory is cleared.
   [[nodiscard]] bool reset(const core::Vector6& eta) override;
   [[nodiscard]] const core::CoreOutput& step(const core::Measurement& measurement, std::uint64_t tick) override;
+  /// The same reallocation as the firmware's core on an ESC fault (kept across reset()).
+  void setFaultedThrusters(std::uint8_t mask) override;
 
  private:
   ComputedTorque ct_;
@@ -27,6 +29,7 @@ class CtControlLaw final : public app::ControlLaw {
   core::ReferenceGenerator reference_{};
   core::ControlAllocator allocator_{};
   core::CoreOutput out_{};
+  std::uint8_t faulted_ = 0U;
 };
 
 }  // namespace auv::sim

@@ -187,6 +187,14 @@ config::Loaded<Scenario> loadScenario(const std::string& path) {
     o->readDouble("csv_period_s", sc.csv_period_s, Presence::kOptional, NumberCheck::closed(0.001, 10.0));
     o->finish();
   }
+  if (std::optional<TomlReader> f = root.table("esc_fault", Presence::kOptional)) {
+    f->readInt("thruster", sc.esc_fault_thruster, Presence::kRequired, 0, core::kMaxThrusters - 1);
+    f->readDouble("at_s", sc.esc_fault_at_s, Presence::kRequired, NumberCheck::nonNegative());
+    if (sc.duration_s > 0.0 && sc.esc_fault_at_s >= sc.duration_s) {
+      f->error("at_s", "must be shorter than scenario.duration_s");
+    }
+    f->finish();
+  }
   std::string arm_line = " (the default)";
   if (std::optional<TomlReader> op = root.table("operator", Presence::kOptional)) {
     if (op->has("arm_at_s")) {
@@ -217,6 +225,10 @@ config::Loaded<Scenario> loadScenario(const std::string& path) {
                       "the plant has " + std::to_string(sc.plant_thrusters.layout.count) +
                           " thrusters but the firmware's layout (" + sc.firmware.thrusters_file + ") has " +
                           std::to_string(sc.core.thrusters.count) + ": ThrusterCmd slots would not match"});
+  }
+  if (plant_thrusters_ok && sc.esc_fault_thruster >= sc.plant_thrusters.layout.count) {
+    errors.push_back({path, "esc_fault.thruster",
+                      "the plant has only " + std::to_string(sc.plant_thrusters.layout.count) + " thrusters"});
   }
   if (firmware_ok && sc.duration_s > 0.0) {
     // The Arm frame must come after the supervisor left boot (boot_fresh_samples consecutive fresh samples,

@@ -12,6 +12,9 @@
 //   command_timeout_s      [current] …      [noise] …      [output] csv_period_s
 //   [operator]  enabled (bool, opt true): the simulator sends EStopArm Disarm at tick 0 and Arm at arm_at_s;
 //               arm_at_s (opt 0.05) [s]: ≥ (firmware boot_fresh_samples + 1)·dt (after boot) and < duration_s
+//   [esc_fault] thruster (0 … count−1), at_s (≥ 0, < duration_s) [s], both required when the table is there:
+//               from at_s on that thruster produces no thrust and its ESC reports the fault in EscFeedback
+//               (sent at once and then every 10 ticks) — fault injection for the firmware's reallocation.
 #pragma once
 
 #include <string>
@@ -63,6 +66,9 @@ struct Scenario {
   OceanCurrentParams current{};
   SensorNoiseParams noise{};
   double csv_period_s = 0.02;   //!< one combined-CSV row every csv_period_s [s]
+
+  int esc_fault_thruster = -1;   //!< thruster that fails at esc_fault_at_s; −1 = none
+  double esc_fault_at_s = 0.0;   //!< [s]
 
   bool operator_enabled = true;  //!< the simulator plays the operator console (EStopArm Disarm, then Arm)
   double arm_at_s = 0.05;        //!< time of the Arm frame [s]

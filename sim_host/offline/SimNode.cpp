@@ -29,6 +29,10 @@ SimNode::SimNode(const Scenario& scenario, const PlantModel& plant, hal::CanPort
       cmd_rx_(static_cast<std::uint64_t>(scenario.command_timeout_s * kNsPerS)),
       eta_(scenario.initial_eta),
       nu_(scenario.initial_nu) {
+  if (scenario.esc_fault_thruster >= 0) {
+    esc_fault_index_ = scenario.esc_fault_thruster;
+    esc_fault_tick_ = static_cast<std::uint64_t>(std::llround(scenario.esc_fault_at_s / dt_s_));
+  }
   bank_.init(scenario.plant_thrusters.layout, scenario.thruster_dynamics, scenario.thruster_time_constant_s,
              scenario.command_timeout_s);
   ocean_.init(scenario.current);
@@ -42,10 +46,10 @@ std::uint64_t SimNode::nsOf(std::uint64_t tick) const {
   return static_cast<std::uint64_t>(std::llround(static_cast<double>(tick) * dt_s_ * kNsPerS));
 }
 
-void SimNode::sendEscFeedback() {
+void SimNode::sendEscFeedback(std::uint64_t tick) {
   protocol::EscFeedbackMsg msg;
   msg.thrust_N = bank_.thrusts();
-  msg.fault_mask = 0U;
+  msg.fault_mask = escFaulted(tick) ? static_cast<std::uint8_t>(1U << esc_fault_index_) : std::uint8_t{0U};
   hal::CanFrame frame{};
   if (protocol::EscFeedbackCodec::encode(msg, esc_counter_.next(), frame) == protocol::EncodeStatus::kNonFinite) {
     return;
@@ -56,8 +60,9 @@ void SimNode::sendEscFeedback() {
 
 void SimNode::publish(std::uint64_t tick) {
   operator_.publish(tick, *port_, stats_.tx);
-  if (tick % kEscFeedbackEvery == 0U) {
-    sendEscFeedback();
+  // Every kEscFeedbackEvery ticks, and at once on the tick a thruster fails (an ESC reports a fault on change).
+  if (tick % kEscFeedbackEvery == 0U || (esc_fault_index_ >= 0 && tick == esc_fault_tick_)) {
+    sendEscFeedback(tick);
   }
   const double t = timeOf(tick);
   if (current_enabled_) {
@@ -139,6 +144,9 @@ void SimNode::applyCommand(const protocol::ThrusterCmdMsg& msg, std::uint64_t ti
     command_.setZero();
     ++stats_.standby_commands;
   }
+  if (escFaulted(tick)) {
+    command_[esc_fault_index_] = 0.0;  // a dead thruster turns no propeller, whatever it is told
+  }
   bank_.setCommands(command_, timeOf(tick));
 }
 
@@ -178,6 +186,10 @@ bool SimNode::receiveLatest(std::uint64_t tick) {
 void SimNode::advance(std::uint64_t tick) {
   const double h = dt_s_ / static_cast<double>(substeps_);
   double t = timeOf(tick);
+  if (escFaulted(tick) && command_[esc_fault_index_] != 0.0) {
+    command_[esc_fault_index_] = 0.0;  // failed on a tick without a new command (real-time mode)
+    bank_.setCommand(esc_fault_index_, 0.0, t);
+  }
   State12 x;
   x << eta_, nu_;
   for (int s = 0; s < substeps_; ++s) {

@@ -91,7 +91,7 @@ class SimNode {
  private:
   [[nodiscard]] double timeOf(std::uint64_t tick) const { return static_cast<double>(tick) * dt_s_; }
   [[nodiscard]] std::uint64_t nsOf(std::uint64_t tick) const;
-  void sendEscFeedback();
+  void sendEscFeedback(std::uint64_t tick);
   /// Drain the port; calls apply(msg) for every accepted, fresh ThrusterCmd. Returns the controller frames
   /// read (ThrusterCmd or ControllerStatus).
   template <class Apply>
@@ -113,6 +113,9 @@ class SimNode {
   protocol::RxChannel<protocol::ThrusterCmdCodec> cmd_rx_;
   protocol::AliveCounter nav_counter_{};
   protocol::AliveCounter esc_counter_{};
+  int esc_fault_index_ = -1;            //!< scenario [esc_fault]: this thruster is dead from esc_fault_tick_ on
+  std::uint64_t esc_fault_tick_ = 0U;
+  [[nodiscard]] bool escFaulted(std::uint64_t tick) const { return esc_fault_index_ >= 0 && tick >= esc_fault_tick_; }
 
   bool have_nav_ = false;              //!< nav_msg_ holds a published sample (for republish)
   protocol::NavStateMsg nav_msg_{};    //!< the last NavState published

@@ -35,7 +35,7 @@ constexpr double kArmedState = 2.0;  // protocol::ControllerState::kArmed on the
 
 TEST(OfflineFirmwareFlowTest, ShippedScenariosLoadTheirFirmwareConfigAndPlantThrusters) {
   for (const char* name : {"npsauv_paper", "npsauv_paper_current_noise", "npsauv_paper_literal",
-                           "bluerov2_heavy_square"}) {
+                           "npsauv_paper_esc_fault", "bluerov2_heavy_square"}) {
     const Scenario sc = loadOrDie(kConfig + "/scenarios/" + name + ".toml");
     EXPECT_NE(sc.firmware_file.find("config/firmware/"), std::string::npos) << name;
     EXPECT_EQ(sc.core.controller.dt_s, sc.firmware.core.controller.dt_s) << name;
@@ -44,7 +44,8 @@ TEST(OfflineFirmwareFlowTest, ShippedScenariosLoadTheirFirmwareConfigAndPlantThr
     EXPECT_TRUE(sc.operator_enabled) << name;
     EXPECT_EQ(sc.armTick(), 50U) << name;  // 0.05 s at 1 kHz
   }
-  EXPECT_EQ(loadOrDie(kConfig + "/scenarios/npsauv_paper_literal.toml").firmware.name, "npsauv_paper_literal");
+  EXPECT_EQ(loadOrDie(kConfig + "/scenarios/npsauv_paper_literal.toml").firmware.name,
+            "npsauv_paper_literal");
   EXPECT_EQ(loadOrDie(kConfig + "/scenarios/bluerov2_heavy_square.toml").firmware.name, "bluerov2_heavy");
 }
 
@@ -160,14 +161,15 @@ TEST(OfflineFirmwareFlowTest, PlantWithAnotherThrusterCountThanTheFirmwareIsReje
   text.replace(text.find(w8), w8.size(), "weights = [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]");
   std::ofstream(dir + "/seven.toml") << text;
   const std::string path = dir + "/scenario.toml";
-  std::ofstream(path) << "[scenario]\nname = \"x\"\nvehicle = \"npsauv\"\nduration_s = 10.0\nfirmware = \"" << kConfig
-                      << "/firmware/npsauv_paper.toml\"\nthrusters = \"seven.toml\"\n";
+  std::ofstream(path) << "[scenario]\nname = \"x\"\nvehicle = \"npsauv\"\nduration_s = 10.0\nfirmware = \""
+                      << kConfig << "/firmware/npsauv_paper.toml\"\nthrusters = \"seven.toml\"\n";
   const config::Loaded<Scenario> l = loadScenario(path);
   EXPECT_FALSE(l.ok());
   bool found = false;
   std::string all;
   for (const config::ConfigError& e : l.errors) {
-    found = found || (e.file == path && e.key == "scenario.thrusters" && e.reason.find("7 thrusters") != std::string::npos);
+    found = found || (e.file == path && e.key == "scenario.thrusters" &&
+                      e.reason.find("7 thrusters") != std::string::npos);
     all += e.message() + "\n";
   }
   EXPECT_TRUE(found) << all;
