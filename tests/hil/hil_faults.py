@@ -254,9 +254,12 @@ def check_link(ctx, info, t):
            f"to `up` returning; longest NavState gap {info.get('link_nav_gap_s') or 0:.2f} s; state after "
            f"{hilrun.STATE_NAMES.get(info.get('link_state_after'))}; fault_reasons {s.get('fault_reasons')}")
     if info.get("link_state_after") != hilrun.STATE_ARMED:
-        t.expect((info.get("link_nav_gap_s") or 0) > NAV_TIMEOUT_S,
-                 f"link: a fault after the outage only when navigation was away longer than the nav timeout "
-                 f"({NAV_TIMEOUT_S} s); longest NavState gap {info.get('link_nav_gap_s')} s")
+        # auv_fw reopens its socket on a 100 ms retry after the link is back, so its own gap can exceed the
+        # bus's by up to that much (+ UML latency): a fault needs a bus gap > nav timeout - 0.15 s.
+        t.expect((info.get("link_nav_gap_s") or 0) > NAV_TIMEOUT_S - 0.15,
+                 f"link: a fault after the outage only when navigation was away about as long as the nav "
+                 f"timeout ({NAV_TIMEOUT_S} s - 0.15 s reconnect allowance); longest NavState gap on the bus "
+                 f"{info.get('link_nav_gap_s')} s")
     t.expect(info.get("link_engaged_again"), "link: after the outage auv_fw tracks again (Engaged ThrusterCmds; "
                                             "after Disarm + Arm when the outage faulted it)")
     t.expect(s.get("state") == "armed", f"link: auv_fw armed at the end of the run, got {s.get('state')}")
