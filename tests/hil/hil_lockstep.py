@@ -15,7 +15,9 @@ DURATION_S. Bus (vcan-run): candump -L, auv_fw --timing lock_step --telemetry, a
   4. ControllerStatus: State runs boot -> disarmed -> armed and never fault, agrees with the readiness of
      the ThrusterCmd sent before it, FaultFlags carry no fatal bit, Tick advances by status_every, and
      the frame count equals the summary's status_sent;
-  5. the summaries: auv_sim ran DURATION_S x 1000 ticks, auv_fw answered them, no rejects anywhere.
+  5. auv_sim applied what was on the bus: plant CSV cmd_i = the decoded Cmd_i of the Engaged answer to
+     that tick;
+  6. the summaries: auv_sim ran DURATION_S x 1000 ticks, auv_fw answered them, no rejects anywhere.
 DURATION_S = 8 s: 8000 lock-step round trips, about 30-90 s of bus time in User-Mode Linux on this VM
 (a round trip costs 3-10 ms there), so one boot stays well under the 2-minute budget.
 """
@@ -149,6 +151,30 @@ def check_telemetry_vs_bus(ctx, rows, header, by, t):
     return navs, answers
 
 
+def check_plant_vs_bus(ctx, answers, t):
+    """auv_sim applied what was on the bus: the plant CSV's cmd_i of tick k equals Cmd_i of the Engaged
+    ThrusterCmd with NavTick k as dbc.py decodes it (raw x 1/32767, to 1e-12)."""
+    header, rows = hilrun.read_csv(ctx.path("sim_plant.csv")) if os.path.exists(ctx.path("sim_plant.csv")) \
+        else ([], [])
+    col = {n: i for i, n in enumerate(header)}
+    probs, n = [], 0
+    for r in rows:
+        k = int(r[col["tick"]])
+        engaged = [a for a in answers.get(k, []) if a["Readiness"] == 1]
+        if not engaged:
+            continue
+        n += 1
+        for i in range(8):
+            name = f"cmd_{i}"
+            if name in col and abs(float(r[col[name]]) - engaged[0][f"Cmd{i}"]) > 1e-12:
+                probs.append(f"tick {k}: plant {name} = {r[col[name]]}, the bus's Cmd{i} decodes to "
+                             f"{engaged[0][f'Cmd{i}']}")
+    t.expect(n > 0.9 * len(rows), f"plant CSV rows with an Engaged answer on the bus (> 90 % of {len(rows)}), "
+                                  f"got {n}")
+    t.expect(not probs, f"auv_sim applied the commands on the bus (plant cmd_i = decoded Cmd_i) in all {n} rows; "
+                        f"{len(probs)} differ, first {probs[:3]}")
+
+
 def check_status(ctx, frames, fw_sum, t):
     d = ctx.dbc
     states, ticks, probs = [], [], []
@@ -203,7 +229,8 @@ def host(ctx):
     t.expect(drops == 0, f"candump lost no frame (the log is compared with the telemetry), it reports {drops}")
     by = check_log(ctx, frames, t)
     header, rows = hilrun.read_csv(ctx.path("fw.csv")) if os.path.exists(ctx.path("fw.csv")) else ([], [])
-    check_telemetry_vs_bus(ctx, rows, header, by, t)
+    _, answers = check_telemetry_vs_bus(ctx, rows, header, by, t)
+    check_plant_vs_bus(ctx, answers, t)
     fw_sum = hilrun.read_kv(ctx.path("fw.summary")) if os.path.exists(ctx.path("fw.summary")) else {}
     sim_sum = hilrun.read_kv(ctx.path("sim.summary")) if os.path.exists(ctx.path("sim.summary")) else {}
     check_status(ctx, frames, fw_sum, t)
