@@ -178,20 +178,33 @@ def check_plant_vs_bus(ctx, answers, t):
 def check_status(ctx, frames, fw_sum, t):
     d = ctx.dbc
     states, ticks, probs = [], [], []
-    last_readiness = None
-    for f in frames:
+    readiness = [None] * len(frames)  # Readiness of the last ThrusterCmd at or before frame i
+    nxt = [None] * len(frames)        # ... and of the first one at or after it
+    last = None
+    for i, f in enumerate(frames):
         if f.can_id == 0x100:
-            last_readiness = d["ThrusterCmd"].decode(f.data)["Readiness"]
-        elif f.can_id == 0x300:
-            s = d["ControllerStatus"].decode(f.data)
-            st = s["State"]
-            states.append(st)
-            ticks.append(s["_raw"]["Tick"])
-            if last_readiness is not None and (st == hilrun.STATE_ARMED) != (last_readiness == 1):
-                probs.append(f"status State {hilrun.STATE_NAMES.get(st)} after a ThrusterCmd with Readiness "
-                             f"{last_readiness}")
-            if s["_raw"]["FaultFlags"] & FATAL_CORE:
-                probs.append(f"status FaultFlags 0x{s['_raw']['FaultFlags']:X} has a fatal core bit")
+            last = d["ThrusterCmd"].decode(f.data)["Readiness"]
+        readiness[i] = last
+    last = None
+    for i in range(len(frames) - 1, -1, -1):
+        if frames[i].can_id == 0x100:
+            last = d["ThrusterCmd"].decode(frames[i].data)["Readiness"]
+        nxt[i] = last
+    for i, f in enumerate(frames):
+        if f.can_id != 0x300:
+            continue
+        s = d["ControllerStatus"].decode(f.data)
+        st = s["State"]
+        states.append(st)
+        ticks.append(s["_raw"]["Tick"])
+        armed = st == hilrun.STATE_ARMED
+        # On the iteration of a transition the status may go out before that state's first command (an
+        # Arm read in an iteration without a new sample sends no command): either neighbour may agree.
+        if readiness[i] is not None and armed != (readiness[i] == 1) and armed != (nxt[i] == 1):
+            probs.append(f"status State {hilrun.STATE_NAMES.get(st)} between ThrusterCmds with Readiness "
+                         f"{readiness[i]} and {nxt[i]}")
+        if s["_raw"]["FaultFlags"] & FATAL_CORE:
+            probs.append(f"status FaultFlags 0x{s['_raw']['FaultFlags']:X} has a fatal core bit")
     t.expect(states, "ControllerStatus frames on the bus")
     seq = [s for i, s in enumerate(states) if i == 0 or s != states[i - 1]]
     t.expect(seq in ([0, 1, 2], [1, 2]), f"ControllerStatus.State goes boot -> disarmed -> armed, seen sequence "
