@@ -142,7 +142,8 @@ void Supervisor::handleDisarmed(std::uint32_t conditions, bool arm_edge) {
 }
 
 void Supervisor::handleArmed(const SupervisorInput& input, std::uint32_t conditions) {
-  const std::uint32_t unsafe = conditions & kUnsafeConditions;
+  // Invalid navigation blocks arming but does not fault an armed vehicle: see Supervisor.hpp.
+  const std::uint32_t unsafe = conditions & kUnsafeConditions & ~kReasonNavInvalid;
   if (unsafe != 0U) {
     enterFault(unsafe, input.last_step_faults & kFatalCoreFaults);
     return;

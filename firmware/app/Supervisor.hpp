@@ -16,8 +16,13 @@
 //                        reported no fatal fault / non-finite output. Otherwise refused (counted); a refused Arm
 //                        needs Disarm → Arm again.
 //   armed    → disarmed  on a new Disarm command.
-//   armed    → fault     on navigation stale (age > nav_timeout_ns), invalid navigation, fatal core fault,
-//                        non-finite output or a stalled loop (now − last step > stall_timeout_ns).
+//   armed    → fault     on navigation stale (age > nav_timeout_ns), fatal core fault, non-finite output or
+//                        a stalled loop (now − last step > stall_timeout_ns). An invalid navigation sample
+//                        (CRC fine, a value out of range: the fixed-point wire's NaN) is NOT a fault by itself:
+//                        it is rejected, reported in `conditions` and does not refresh the navigation age, so
+//                        the law goes on with the last valid sample and invalid navigation that persists
+//                        faults as stale after nav_timeout_ns (issue 4: "rejected and counted, tracking
+//                        continues"; SPEC §5: invalid navigation → zero thrust within a bounded time).
 //   any      → fault     on a new EStop command, the same tick. E-stop is not a separate state: it is fault with
 //                        kReasonEStop latched, left like every fault (Disarm, then an Arm edge).
 //   fault    → disarmed  only on a new Disarm command (latched reasons are then cleared). A fault never clears
@@ -30,7 +35,7 @@
 //   e-stop frame              ≤ 1 tick period (the frame is read at the start of the next tick);
 //   navigation loss           ≤ nav_timeout_ns + 1 tick period (stale on the first tick with age > timeout;
 //                               defaults at 1 kHz: 20 ms + 1 ms);
-//   invalid navigation        the tick the sample is read;
+//   invalid navigation        ≤ nav_timeout_ns + 1 tick period after the last valid sample (as navigation loss);
 //   non-finite / fatal core   the core itself zeroes that step's commands (ControlCore safe_state); the
 //                               supervisor latches fault on the next tick, so no later step is Engaged;
 //   stalled loop              the first tick after the loop resumes. A loop that is stuck sends nothing; the
@@ -71,8 +76,9 @@ struct SupervisorInput {
   std::uint64_t now_ns = 0U;           //!< monotonic time of this tick [ns]
   bool nav_fresh_valid = false;        //!< a new, valid navigation sample arrived this tick
   std::uint64_t nav_age_ns = kNavNever;  //!< now − time of the newest valid navigation sample [ns]
-  /// A navigation sample arrived this tick with invalid content (non-finite or out of range). Transport
-  /// rejects (CRC, alive counter, length) are not invalid navigation: they just do not refresh nav_age_ns.
+  /// A navigation sample arrived this tick with invalid content (non-finite or out of range): reported and
+  /// blocks arming and leaving boot, never a fault by itself (it does not refresh nav_age_ns, so persisting
+  /// invalid navigation goes stale). Transport rejects (CRC, alive counter, length) do not set it.
   bool nav_invalid = false;
   protocol::OperatorCommand command = protocol::OperatorCommand::kDisarm;  //!< latest EStopArm command
   bool command_new = false;            //!< a new EStopArm frame arrived this tick (only then is it acted on)

@@ -59,6 +59,8 @@ std::string formatSummary(const RunSummaryInput& in) {
     << "reconnects=" << in.port.reconnects << "\n"
     << "reconnect_attempts=" << in.reconnect_attempts << "\n"
     << "last_open_error=" << in.last_open_error << "\n"
+    << "rx_overflows=" << in.port.rx_overflows << "\n"
+    << "tx_dropped=" << in.port.tx_dropped << "\n"
     << "bus_off=" << (in.port.bus_off ? 1 : 0) << "\n"
     << "error_frames=" << in.port.error_frames << "\n"
     << "faults=" << sc.faults << "\n"

@@ -286,25 +286,41 @@ TEST(ControllerNode, TransportRejectsAreCountedAndNeverStepTheLaw) {
   EXPECT_EQ(r.node.supervisor().state(), SupervisorState::kArmed) << "isolated rejects do not fault";
 }
 
-TEST(ControllerNode, OutOfRangeNavigationIsInvalidAndFaultsWhileArmed) {
+TEST(ControllerNode, OutOfRangeNavigationIsRejectedTrackingContinuesAndPersistingItGoesStale) {
   Rig r;
   r.arm();
-  protocol::NavStateMsg m;
-  m.tick = 11;
-  hal::CanFrame f{};
-  ASSERT_EQ(protocol::NavStateCodec::encode(m, r.peer.nav_counter.next(), f), protocol::EncodeStatus::kOk);
-  // PosX raw = INT32_MIN: outside the ±100 km envelope (the fixed-point wire's stand-in for a non-finite value).
-  f.data[8] = 0x00U;
-  f.data[9] = 0x00U;
-  f.data[10] = 0x00U;
-  f.data[11] = 0x80U;
-  protocol::e2eProtect(f, protocol::e2eCounter(f));
-  r.peer.raw(f);
+  auto invalid = [&](std::uint32_t tick) {
+    protocol::NavStateMsg m;
+    m.tick = tick;
+    hal::CanFrame f{};
+    ASSERT_EQ(protocol::NavStateCodec::encode(m, r.peer.nav_counter.next(), f), protocol::EncodeStatus::kOk);
+    // PosX raw = INT32_MIN: outside the ±100 km envelope (the fixed-point wire's stand-in for a non-finite value).
+    f.data[8] = 0x00U;
+    f.data[9] = 0x00U;
+    f.data[10] = 0x00U;
+    f.data[11] = 0x80U;
+    protocol::e2eProtect(f, protocol::e2eCounter(f));
+    r.peer.raw(f);
+  };
+  const std::size_t steps = r.law.ticks.size();
+  invalid(11);
   const NodeTelemetry& t = r.iterate(11 * kMs);
   EXPECT_EQ(r.node.navCounters().out_of_range, 1U);
-  EXPECT_EQ(t.state, SupervisorState::kFault);
-  EXPECT_NE(t.status_flags & kReasonNavInvalid, 0U);
-  EXPECT_FALSE(t.stepped);
+  EXPECT_FALSE(t.stepped) << "an invalid sample is never acted on";
+  EXPECT_EQ(r.law.ticks.size(), steps);
+  EXPECT_EQ(t.state, SupervisorState::kArmed) << "one rejected sample: tracking continues";
+  EXPECT_NE(t.status_flags & kReasonNavInvalid, 0U) << "and it is reported";
+  r.sample(12);
+  EXPECT_EQ(r.law.ticks.size(), steps + 1U) << "the next valid sample is used";
+  // Invalid navigation that persists: no valid sample refreshes the age, so it faults as stale.
+  std::uint64_t fault_at = 0U;
+  for (std::uint32_t k = 13; k < 40 && fault_at == 0U; ++k) {
+    invalid(k);
+    if (r.iterate(k * kMs).state == SupervisorState::kFault) fault_at = k * kMs;
+  }
+  ASSERT_NE(fault_at, 0U);
+  EXPECT_LE(fault_at - 12 * kMs, 20 * kMs + kMs) << "within nav_timeout + one period of the last valid sample";
+  EXPECT_TRUE(r.peer.cmds.back().command.isZero(0.0));
 }
 
 TEST(ControllerNode, ARepeatedSampleGetsTheSameAnswerWithoutASecondStep) {

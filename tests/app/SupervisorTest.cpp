@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include <cstdint>
 #include <limits>
 
@@ -202,7 +204,11 @@ const Condition kConditions[] = {
 
 class SupervisorCondition : public ::testing::TestWithParam<Condition> {};
 
-TEST_P(SupervisorCondition, ArmedFaultsAndZeroesOnTheSameTick) {
+// The conditions that fault an armed vehicle on the tick they are seen: all but NavInvalid (see
+// InvalidNavigationWhileArmedIsReportedButGoesStaleToFault).
+class SupervisorFatalCondition : public ::testing::TestWithParam<Condition> {};
+
+TEST_P(SupervisorFatalCondition, ArmedFaultsAndZeroesOnTheSameTick) {
   Harness h;
   h.arm();
   SupervisorInput in = h.healthy();
@@ -246,6 +252,34 @@ TEST_P(SupervisorCondition, ArmIsRefusedInDisarmedAndTheConditionIsReported) {
 INSTANTIATE_TEST_SUITE_P(All, SupervisorCondition, ::testing::ValuesIn(kConditions),
                          [](const ::testing::TestParamInfo<Condition>& p) { return p.param.name; });
 
+std::vector<Condition> fatalConditions() {
+  std::vector<Condition> out;
+  for (const Condition& c : kConditions) {
+    if (c.reason != kReasonNavInvalid) out.push_back(c);
+  }
+  return out;
+}
+INSTANTIATE_TEST_SUITE_P(AllButNavInvalid, SupervisorFatalCondition, ::testing::ValuesIn(fatalConditions()),
+                         [](const ::testing::TestParamInfo<Condition>& p) { return p.param.name; });
+
+TEST(Supervisor, InvalidNavigationWhileArmedIsReportedButGoesStaleToFault) {
+  Harness h;
+  h.arm();
+  SupervisorInput in = h.healthy();
+  in.nav_invalid = true;
+  in.nav_fresh_valid = false;
+  const SupervisorDecision& d = h.sup.update(in);
+  EXPECT_EQ(d.state, SupervisorState::kArmed) << "one rejected sample: the law goes on with the last valid one";
+  EXPECT_NE(d.conditions & kReasonNavInvalid, 0U) << "but it is reported";
+  EXPECT_TRUE(d.engage);
+  // Invalid samples do not refresh the age: once it passes the timeout the vehicle faults as stale.
+  in.nav_age_ns = 20'000'001U;
+  const SupervisorDecision& late = h.sup.update(in);
+  EXPECT_EQ(late.state, SupervisorState::kFault);
+  EXPECT_NE(late.fault_reasons & kReasonNavStale, 0U);
+  expectZeroStandby(late);
+}
+
 TEST(Supervisor, InformationalCoreFaultsDoNotFault) {
   Harness h;
   h.arm();
@@ -287,7 +321,7 @@ TEST_P(SupervisorEStop, FaultsAndZeroesOnTheSameTick) {
     case From::kFault: {
       h.arm();
       SupervisorInput in = h.healthy();
-      in.nav_invalid = true;
+      in.last_step_output_finite = false;
       ASSERT_EQ(h.sup.update(in).state, SupervisorState::kFault);
       break;
     }

@@ -17,9 +17,10 @@ Then, out of range: the NavState wire format is fixed-point int32 and cannot car
 e.g. INT32_MIN. Pairs are sent through the test's socket (back to back: the first frame of a pair jumps
 the counter and re-syncs the channel, the second then passes the counter check and reaches the range
 check; a pair is repeated until ControllerStatus.RxOutOfRange shows it counted): PosX raw 1 000 000 001
-(just beyond ±100 km) and VelU raw INT32_MIN. Out-of-range navigation is
-invalid navigation, so auv_fw faults (SPEC §5: invalid navigation -> zero thrust, re-arm required); the
-test re-arms (Disarm, Arm) and the run goes on to the end.
+(just beyond ±100 km) and VelU raw INT32_MIN. An out-of-range sample is invalid navigation: rejected,
+counted and reported, never acted on; the firmware goes on with the last valid sample (issue 4: "rejected
+and counted, tracking continues"; invalid navigation that persisted would go stale and fault after
+nav_timeout — firmware/app/Supervisor.hpp), so the run goes on armed to the end without a re-arm.
 Checks (host):
   * the receive counters in auv_fw's summary equal what the README's receive rules (ID, length, CRC, alive
     counter with re-sync, range) give when applied by this test to the candump log of the frames auv_fw's
@@ -29,9 +30,9 @@ Checks (host):
   * tracking continued through the flood: every telemetry row from the Arm until the out-of-range frames
     is armed, with a position error below 0.01 m (100 x the clean run's ~1e-4 m), ControllerStatus armed
     right after the flood, no ThrusterCmd answers a NavTick the simulator did not send;
-  * the out-of-range sample never reached the law (no telemetry row carries it), the fault came with
-    the NavInvalid reason, faults = 1, and after the re-arm the run completed armed (auv_sim exit 0,
-    all RUN_S x 1000 ticks, telemetry rows armed to the end).
+  * the out-of-range samples were counted and never reached the law (no telemetry row carries them), no
+    fault (faults = 0, arms = 1), and the run completed armed (auv_sim exit 0, all RUN_S x 1000 ticks,
+    telemetry rows armed to the end).
 """
 import os
 import subprocess
@@ -135,18 +136,9 @@ def guest(ctx):
     info["state_after_flood"] = hilrun.status_state(d, r[0]) if r else None
     info["oor_t"] = time.time()
     info["oor1_counted"] = oor_counted(ctx, bus, "PosX", OOR_POSX_RAW, 1, info)
-    info["fault_seen"] = bus.wait_for(lambda f: f[1] == 0x300 and f[0] > info["oor_t"] and
-                                      hilrun.status_state(d, f) == hilrun.STATE_FAULT, 20) is not None
     time.sleep(0.2)
     info["oor2_counted"] = oor_counted(ctx, bus, "VelU", INT32_MIN, 2, info)
-    time.sleep(0.3)
-    t_dis = op.send(hilrun.CMD_DISARM, via="socket")
-    bus.wait_for(lambda f: f[1] == 0x300 and f[0] > t_dis and hilrun.status_state(d, f) == hilrun.STATE_DISARMED,
-                 20)
-    time.sleep(0.1)
-    info["rearm_t"] = op.send(hilrun.CMD_ARM, via="socket")
-    info["rearmed"] = bus.wait_for(lambda f: f[1] == 0x300 and f[0] > info["rearm_t"] and
-                                   hilrun.status_state(d, f) == hilrun.STATE_ARMED, 20) is not None
+    info["oor_end_t"] = time.time()
     info["sim_rc"] = procs.wait(sim, 180)
     if info["sim_rc"] is None:
         procs.stop(sim, timeout=5)
@@ -268,33 +260,29 @@ def host(ctx):
                 if f.can_id == 0x100 and not d["ThrusterCmd"].check(f.data)}  # cangen may hit 0x100 too
     foreign = sorted(answered - set(nav_ts) - {0})
     t.expect(not foreign, f"no ThrusterCmd answers a NavTick the simulator did not send: {foreign[:5]}")
-    # Out of range -> fault (NavInvalid) -> re-arm -> run completes.
+    # Out of range -> rejected and counted, no fault, tracking continues to the end.
     t.expect(info.get("oor1_counted") and info.get("oor2_counted"),
              f"ControllerStatus.RxOutOfRange counted the PosX and the VelU = INT32_MIN frames (pairs sent: "
              f"{info.get('oor_pairs')})")
-    t.expect(info.get("fault_seen"), "the out-of-range NavState faults auv_fw (ControllerStatus fault)")
-    fault_flags = {d["ControllerStatus"].decode(f.data)["_raw"]["FaultFlags"] for f in frames
-                   if f.can_id == 0x300 and f.ts > info.get("oor_t", 0) and
-                   d["ControllerStatus"].decode(f.data)["State"] == hilrun.STATE_FAULT}
-    t.expect(fault_flags and all(x & hilrun.REASON_NAV_INVALID for x in fault_flags),
-             f"the fault's ControllerStatus.FaultFlags carry NavInvalid (bit 9), seen "
-             f"{sorted(hex(x) for x in fault_flags)}")
-    t.expect(hilrun.kv_int(s, "faults") == 1, f"summary faults = 1 (the out-of-range sample only; the bad-CRC "
-                                              f"EStop did not stop), got {s.get('faults')}")
+    t.expect(hilrun.kv_int(s, "faults") == 0, f"summary faults = 0 (neither the out-of-range samples nor the "
+                                              f"bad-CRC EStop stop the vehicle), got {s.get('faults')}")
     t.expect(hilrun.kv_int(s, "estops") == 0, f"summary estops = 0 (an EStop with a bad CRC is not an EStop), "
                                               f"got {s.get('estops')}")
-    t.expect(info.get("rearmed"), "Disarm + Arm after the fault re-arms auv_fw")
     t.expect(info.get("sim_rc") == 0, f"auv_sim completes the run (exit 0), got {info.get('sim_rc')}")
     sim = hilrun.read_kv(ctx.path("sim.summary")) if os.path.exists(ctx.path("sim.summary")) else {}
     t.expect(hilrun.kv_int(sim, "ticks") == int(RUN_S * 1000), f"auv_sim ran {int(RUN_S * 1000)} ticks, got "
                                                                f"{sim.get('ticks')}")
-    t.expect(s.get("state") == "armed" and hilrun.kv_int(s, "arms") == 2,
-             f"auv_fw armed at the end, arms = 2, got {s.get('state')}, {s.get('arms')}")
-    tail = [r for r in rows if nav_ts.get(int(r[col["tick"]]), 0) > info.get("rearm_t", 1e18) + 0.2]
+    t.expect(s.get("state") == "armed" and hilrun.kv_int(s, "arms") == 1,
+             f"auv_fw armed at the end without a re-arm (arms = 1), got {s.get('state')}, {s.get('arms')}")
+    tail = [r for r in rows if nav_ts.get(int(r[col["tick"]]), 0) > info.get("oor_t", 1e18)]
     t.expect(tail and all(int(r[col["state"]]) == hilrun.STATE_ARMED for r in tail) and
              int(tail[-1][col["tick"]]) >= RUN_S * 1000 - 2 * 20,
-             f"after the re-arm every row is armed up to the end (last tick ≥ {RUN_S * 1000 - 40:.0f}); "
-             f"{len(tail)} rows, last tick {tail[-1][col['tick']] if tail else None}")
+             f"from the out-of-range frames on every row is armed up to the end (last tick ≥ "
+             f"{RUN_S * 1000 - 40:.0f}); {len(tail)} rows, last tick {tail[-1][col['tick']] if tail else None}")
+    err_tail = max((max(abs(float(r[col[f"eta_m_{a}"]]) - float(r[col[f"eta_d_{a}"]])) for a in "xyz")
+                    for r in tail), default=float("inf"))
+    t.expect(err_tail < POS_ERR_MAX_M, f"tracking continues after the out-of-range frames: position error < "
+                                       f"{POS_ERR_MAX_M} m, got {err_tail:.3g} m")
     t.note(f"auv_sim: resends {sim.get('resends')}, cmd rejects len {sim.get('cmd_bad_length')} crc "
            f"{sim.get('cmd_bad_crc')}, rx_unknown_id {sim.get('rx_unknown_id')}")
 
