@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "config/ConfigPath.hpp"
 #include "config/ControllerConfig.hpp"
 #include "config/ThrusterConfig.hpp"
 #include "config/TomlFile.hpp"
@@ -21,33 +22,9 @@ constexpr std::array<EnumName<LoopTiming>, 2> kTimings{
 
 constexpr std::size_t kMaxInterfaceName = 15U;  // IFNAMSIZ − 1 (Linux <net/if.h>)
 
-std::string resolve(const std::string& file, const std::string& relative) {
-  const std::filesystem::path p(relative);
-  if (p.is_absolute()) {
-    return relative;
-  }
-  return (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
+std::uint64_t toNs(double s) {
+  return static_cast<std::uint64_t>(std::llround(s * 1e9));
 }
-
-/// Moves a sub-file's result into `out`, or records one error against `key` of `path` (the sub-file's own
-/// errors are kept too, so the operator sees both where it was named and what is wrong inside it).
-template <typename T>
-bool take(Loaded<T>&& loaded, T& out, std::vector<ConfigError>& errors, const std::string& path, const char* key,
-          const std::string& resolved) {
-  if (loaded.ok()) {
-    out = std::move(*loaded.value);
-    return true;
-  }
-  for (ConfigError& e : loaded.errors) {
-    errors.push_back(std::move(e));
-  }
-  const bool unreadable = !std::filesystem::is_regular_file(resolved);
-  errors.push_back({path, std::string("firmware.") + key,
-                    (unreadable ? "cannot read " : "rejected (see its errors): ") + resolved});
-  return false;
-}
-
-std::uint64_t toNs(double s) { return static_cast<std::uint64_t>(std::llround(s * 1e9)); }
 
 }  // namespace
 
@@ -90,14 +67,17 @@ Loaded<FirmwareConfig> loadFirmware(const std::string& path) {
     l->readEnum("timing", fw.timing, Presence::kOptional, kTimings);
     l->readInt("fifo_priority", fw.fifo_priority, Presence::kOptional, 0, 99);
     l->readInt("cpu", fw.cpu, Presence::kOptional, -1, 1023);
-    l->readDouble("lock_step_poll_s", fw.lock_step_poll_s, Presence::kOptional, NumberCheck::leftOpen(0.0, 0.1));
+    l->readDouble("lock_step_poll_s", fw.lock_step_poll_s, Presence::kOptional,
+                  NumberCheck::leftOpen(0.0, 0.1));
     l->finish();
   }
   if (std::optional<TomlReader> s = root.table("safety", Presence::kOptional)) {
     s->readDouble("nav_timeout_s", fw.nav_timeout_s, Presence::kOptional, NumberCheck::leftOpen(0.0, 10.0));
-    s->readDouble("stall_timeout_s", fw.stall_timeout_s, Presence::kOptional, NumberCheck::leftOpen(0.0, 10.0));
+    s->readDouble("stall_timeout_s", fw.stall_timeout_s, Presence::kOptional,
+                  NumberCheck::leftOpen(0.0, 10.0));
     std::int64_t boot = fw.boot_fresh_samples;
-    s->readInt("boot_fresh_samples", boot, Presence::kOptional, 0, app::SupervisorConfig::kMaxBootFreshSamples);
+    s->readInt("boot_fresh_samples", boot, Presence::kOptional, 0,
+               app::SupervisorConfig::kMaxBootFreshSamples);
     fw.boot_fresh_samples = static_cast<std::uint32_t>(boot);
     s->readDouble("lock_step_nav_timeout_s", fw.lock_step_nav_timeout_s, Presence::kOptional,
                   NumberCheck::leftOpen(0.0, 60.0));
@@ -117,17 +97,20 @@ Loaded<FirmwareConfig> loadFirmware(const std::string& path) {
   root.finish();
 
   if (!fw.controller_file.empty()) {
-    fw.controller_file = resolve(path, fw.controller_file);
-    take(loadController(fw.controller_file), fw.core.controller, errors, path, "controller", fw.controller_file);
+    fw.controller_file = resolveBeside(path, fw.controller_file);
+    takeNamedFile(loadController(fw.controller_file), fw.core.controller, errors, path, "firmware.controller",
+                  fw.controller_file);
   }
   if (!fw.trajectory_file.empty()) {
-    fw.trajectory_file = resolve(path, fw.trajectory_file);
-    take(loadTrajectory(fw.trajectory_file), fw.core.reference, errors, path, "trajectory", fw.trajectory_file);
+    fw.trajectory_file = resolveBeside(path, fw.trajectory_file);
+    takeNamedFile(loadTrajectory(fw.trajectory_file), fw.core.reference, errors, path, "firmware.trajectory",
+                  fw.trajectory_file);
   }
   if (!fw.thrusters_file.empty()) {
-    fw.thrusters_file = resolve(path, fw.thrusters_file);
+    fw.thrusters_file = resolveBeside(path, fw.thrusters_file);
     ThrusterConfig tc;
-    if (take(loadThrusters(fw.thrusters_file), tc, errors, path, "thrusters", fw.thrusters_file)) {
+    if (takeNamedFile(loadThrusters(fw.thrusters_file), tc, errors, path, "firmware.thrusters",
+                      fw.thrusters_file)) {
       fw.core.thrusters = tc.layout;
       fw.core.allocation = tc.allocation;
     }
@@ -135,15 +118,18 @@ Loaded<FirmwareConfig> loadFirmware(const std::string& path) {
   if (errors.empty()) {
     const double dt = fw.core.controller.dt_s;
     if (fw.core.reference.dt_s != dt || fw.core.allocation.dt_s != dt) {
-      errors.push_back({path, "firmware",
-                        "controller, trajectory and allocation dt_s must be equal (the loop period is one tick)"});
+      errors.push_back(
+          {path, "firmware",
+           "controller, trajectory and allocation dt_s must be equal (the loop period is one tick)"});
     }
     // The supervisor's stall bound must leave room for at least one period, or every tick would be a stall.
     if (fw.stall_timeout_s <= dt) {
-      errors.push_back({path, "safety.stall_timeout_s", "must be longer than the loop period (controller dt_s)"});
+      errors.push_back(
+          {path, "safety.stall_timeout_s", "must be longer than the loop period (controller dt_s)"});
     }
     if (fw.nav_timeout_s <= dt) {
-      errors.push_back({path, "safety.nav_timeout_s", "must be longer than the loop period (controller dt_s)"});
+      errors.push_back(
+          {path, "safety.nav_timeout_s", "must be longer than the loop period (controller dt_s)"});
     }
   }
   return Loaded<FirmwareConfig>::fromParts(std::move(fw), std::move(errors));

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 
 namespace auv::telemetry {
 
@@ -23,30 +22,24 @@ TelemetryCsv::TelemetryCsv(const std::string& path, int thruster_count, double d
     return;
   }
   std::string h = "tick,t_s,state,readiness,status_flags";
-  for (const char* d : kDof) h += std::string(",eta_m_") + d;
-  for (const char* d : kNu) h += std::string(",nu_m_") + d;
-  for (const char* d : kDof) h += std::string(",eta_d_") + d;
-  for (int i = 0; i < 6; ++i) h += ",tau_" + std::to_string(i);
-  for (int i = 0; i < 6; ++i) h += ",tau_ach_" + std::to_string(i);
-  for (int i = 0; i < n_; ++i) h += ",cmd_" + std::to_string(i);
+  for (const char* d : kDof)
+    h += std::string(",eta_m_") + d;
+  for (const char* d : kNu)
+    h += std::string(",nu_m_") + d;
+  for (const char* d : kDof)
+    h += std::string(",eta_d_") + d;
+  for (int i = 0; i < 6; ++i)
+    h += ",tau_" + std::to_string(i);
+  for (int i = 0; i < 6; ++i)
+    h += ",tau_ach_" + std::to_string(i);
+  for (int i = 0; i < n_; ++i)
+    h += ",cmd_" + std::to_string(i);
   h += ",w_norm,v_norm,saturated\n";
   write_error_ = std::fputs(h.c_str(), file_) < 0;
 }
 
-TelemetryCsv::~TelemetryCsv() { static_cast<void>(close()); }
-
-void TelemetryCsv::put(double v) {
-  line_[len_++] = ',';
-  const std::to_chars_result r = std::to_chars(line_ + len_, line_ + sizeof(line_) - 2, v);
-  len_ = static_cast<std::size_t>(r.ptr - line_);
-}
-
-void TelemetryCsv::put(std::uint64_t v) {
-  if (len_ != 0U) {
-    line_[len_++] = ',';
-  }
-  const std::to_chars_result r = std::to_chars(line_ + len_, line_ + sizeof(line_) - 2, v);
-  len_ = static_cast<std::size_t>(r.ptr - line_);
+TelemetryCsv::~TelemetryCsv() {
+  static_cast<void>(close());
 }
 
 bool TelemetryCsv::add(const app::NodeTelemetry& t) {
@@ -61,23 +54,28 @@ void TelemetryCsv::write(const TelemetryRecord& r) {
   if (file_ == nullptr) {
     return;
   }
-  len_ = 0U;
-  put(r.tick);
-  put(static_cast<double>(r.tick) * dt_s_);
-  put(static_cast<std::uint64_t>(r.state));
-  put(static_cast<std::uint64_t>(r.readiness));
-  put(static_cast<std::uint64_t>(r.status_flags));
-  for (double v : r.eta_m) put(v);
-  for (double v : r.nu_m) put(v);
-  for (double v : r.eta_d) put(v);
-  for (double v : r.tau) put(v);
-  for (double v : r.tau_ach) put(v);
-  for (int i = 0; i < n_; ++i) put(r.cmd[static_cast<std::size_t>(i)]);
-  put(r.w_norm);
-  put(r.v_norm);
-  put(static_cast<std::uint64_t>(r.saturated));
-  line_[len_++] = '\n';
-  if (std::fwrite(line_, 1U, len_, file_) != len_) {
+  line_.clear();
+  line_.put(r.tick);
+  line_.put(static_cast<double>(r.tick) * dt_s_);
+  line_.put(static_cast<std::uint64_t>(r.state));
+  line_.put(static_cast<std::uint64_t>(r.readiness));
+  line_.put(static_cast<std::uint64_t>(r.status_flags));
+  for (double v : r.eta_m)
+    line_.put(v);
+  for (double v : r.nu_m)
+    line_.put(v);
+  for (double v : r.eta_d)
+    line_.put(v);
+  for (double v : r.tau)
+    line_.put(v);
+  for (double v : r.tau_ach)
+    line_.put(v);
+  for (int i = 0; i < n_; ++i)
+    line_.put(r.cmd[static_cast<std::size_t>(i)]);
+  line_.put(r.w_norm);
+  line_.put(r.v_norm);
+  line_.put(static_cast<std::uint64_t>(r.saturated));
+  if (!line_.writeTo(file_)) {
     write_error_ = true;
   }
   ++rows_;

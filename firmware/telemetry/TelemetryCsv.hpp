@@ -17,6 +17,7 @@
 #include <string>
 
 #include "app/ControllerNode.hpp"
+#include "telemetry/CsvLine.hpp"
 #include "telemetry/TelemetryRecord.hpp"
 
 namespace auv::telemetry {
@@ -30,7 +31,8 @@ class TelemetryCsv {
   TelemetryCsv& operator=(const TelemetryCsv&) = delete;
 
   [[nodiscard]] bool ok() const { return file_ != nullptr; }
-  /// Writes the row if TelemetryRecord::selects() keeps it (offline: called every tick). Returns whether it did.
+  /// Writes the row if TelemetryRecord::selects() keeps it (offline: called every tick). Returns whether it
+  /// did.
   bool add(const app::NodeTelemetry& t);
   /// Writes one row already selected (auv_fw's writer thread, from the ring).
   void write(const TelemetryRecord& r);
@@ -39,9 +41,6 @@ class TelemetryCsv {
   [[nodiscard]] std::uint64_t rows() const { return rows_; }
 
  private:
-  void put(double v);
-  void put(std::uint64_t v);
-
   std::FILE* file_ = nullptr;
   int n_;
   double dt_s_;
@@ -49,8 +48,7 @@ class TelemetryCsv {
   bool lock_step_;
   bool write_error_ = false;
   std::uint64_t rows_ = 0U;
-  char line_[4096]{};
-  std::size_t len_ = 0U;
+  CsvLine line_{};
 };
 
 }  // namespace auv::telemetry

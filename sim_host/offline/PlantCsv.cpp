@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 
 namespace auv::sim {
 
@@ -26,32 +25,22 @@ PlantCsv::PlantCsv(const std::string& path, int thruster_count, double dt_s, std
     return;
   }
   std::string h = "tick,t_s";
-  for (const char* d : kDof) h += std::string(",eta_") + d;
-  for (const char* d : kNu) h += std::string(",nu_") + d;
-  for (int i = 0; i < n_; ++i) h += ",thrust_" + std::to_string(i);
-  for (int i = 0; i < n_; ++i) h += ",cmd_" + std::to_string(i);
+  for (const char* d : kDof)
+    h += std::string(",eta_") + d;
+  for (const char* d : kNu)
+    h += std::string(",nu_") + d;
+  for (int i = 0; i < n_; ++i)
+    h += ",thrust_" + std::to_string(i);
+  for (int i = 0; i < n_; ++i)
+    h += ",cmd_" + std::to_string(i);
   h += '\n';
   if (std::fputs(h.c_str(), file_) < 0) {
     failed_ = true;
   }
 }
 
-PlantCsv::~PlantCsv() { static_cast<void>(close()); }
-
-void PlantCsv::put(double v) {
-  if (len_ != 0U) {
-    line_[len_++] = ',';
-  }
-  const std::to_chars_result r = std::to_chars(line_ + len_, line_ + sizeof(line_) - 2, v);
-  len_ = static_cast<std::size_t>(r.ptr - line_);
-}
-
-void PlantCsv::put(std::uint64_t v) {
-  if (len_ != 0U) {
-    line_[len_++] = ',';
-  }
-  const std::to_chars_result r = std::to_chars(line_ + len_, line_ + sizeof(line_) - 2, v);
-  len_ = static_cast<std::size_t>(r.ptr - line_);
+PlantCsv::~PlantCsv() {
+  static_cast<void>(close());
 }
 
 void PlantCsv::add(std::uint64_t tick, const core::Vector6& eta, const core::Vector6& nu,
@@ -59,15 +48,18 @@ void PlantCsv::add(std::uint64_t tick, const core::Vector6& eta, const core::Vec
   if (file_ == nullptr || tick % every_ != 0U) {
     return;
   }
-  len_ = 0U;
-  put(tick);
-  put(static_cast<double>(tick + 1U) * dt_s_);
-  for (int i = 0; i < 6; ++i) put(eta[i]);
-  for (int i = 0; i < 6; ++i) put(nu[i]);
-  for (int i = 0; i < n_; ++i) put(thrust_n[i]);
-  for (int i = 0; i < n_; ++i) put(command[i]);
-  line_[len_++] = '\n';
-  if (std::fwrite(line_, 1, len_, file_) != len_) {
+  line_.clear();
+  line_.put(tick);
+  line_.put(static_cast<double>(tick + 1U) * dt_s_);
+  for (int i = 0; i < 6; ++i)
+    line_.put(eta[i]);
+  for (int i = 0; i < 6; ++i)
+    line_.put(nu[i]);
+  for (int i = 0; i < n_; ++i)
+    line_.put(thrust_n[i]);
+  for (int i = 0; i < n_; ++i)
+    line_.put(command[i]);
+  if (!line_.writeTo(file_)) {
     failed_ = true;
   }
   ++rows_;

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "core/Types.hpp"
+#include "telemetry/CsvLine.hpp"
 
 namespace auv::sim {
 
@@ -38,9 +39,6 @@ class PlantCsv {
   [[nodiscard]] std::uint64_t rows() const { return rows_; }
 
  private:
-  void put(double v);
-  void put(std::uint64_t v);
-
   std::string path_;
   std::FILE* file_ = nullptr;
   int n_;
@@ -48,8 +46,7 @@ class PlantCsv {
   std::uint64_t every_;
   bool failed_ = false;
   std::uint64_t rows_ = 0U;
-  char line_[2048]{};
-  std::size_t len_ = 0U;
+  telemetry::CsvLine line_{};
 };
 
 }  // namespace auv::sim

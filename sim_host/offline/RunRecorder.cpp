@@ -2,7 +2,6 @@
 #include "sim_host/offline/RunRecorder.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
 #include "core/Kinematics.hpp"
@@ -36,55 +35,55 @@ RunRecorder::~RunRecorder() {
   }
 }
 
-void RunRecorder::put(double v) {
-  if (len_ != 0U) {
-    line_[len_++] = ',';
-  }
-  const std::to_chars_result r = std::to_chars(line_ + len_, line_ + sizeof(line_) - 2, v);
-  len_ = static_cast<std::size_t>(r.ptr - line_);
-}
-
-void RunRecorder::put(std::uint64_t v) {
-  if (len_ != 0U) {
-    line_[len_++] = ',';
-  }
-  const std::to_chars_result r = std::to_chars(line_ + len_, line_ + sizeof(line_) - 2, v);
-  len_ = static_cast<std::size_t>(r.ptr - line_);
-}
-
 void RunRecorder::writeHeader() {
   std::string h = "tick,t_s";
-  for (const char* d : kDof) h += std::string(",eta_d_") + d;
-  for (const char* d : kDof) h += std::string(",eta_") + d;
-  for (const char* d : kNu) h += std::string(",nu_") + d;
-  for (const char* d : kDof) h += std::string(",e_") + d;
-  for (int i = 0; i < 6; ++i) h += ",tau_" + std::to_string(i);
-  for (int i = 0; i < 6; ++i) h += ",tau_ach_" + std::to_string(i);
-  for (int i = 0; i < n_; ++i) h += ",thrust_" + std::to_string(i);
-  for (int i = 0; i < n_; ++i) h += ",cmd_" + std::to_string(i);
+  for (const char* d : kDof)
+    h += std::string(",eta_d_") + d;
+  for (const char* d : kDof)
+    h += std::string(",eta_") + d;
+  for (const char* d : kNu)
+    h += std::string(",nu_") + d;
+  for (const char* d : kDof)
+    h += std::string(",e_") + d;
+  for (int i = 0; i < 6; ++i)
+    h += ",tau_" + std::to_string(i);
+  for (int i = 0; i < 6; ++i)
+    h += ",tau_ach_" + std::to_string(i);
+  for (int i = 0; i < n_; ++i)
+    h += ",thrust_" + std::to_string(i);
+  for (int i = 0; i < n_; ++i)
+    h += ",cmd_" + std::to_string(i);
   h += ",w_norm,v_norm,saturated,faults\n";
   static_cast<void>(std::fputs(h.c_str(), file_));
 }
 
 void RunRecorder::writeRow(std::uint64_t tick, const core::CoreOutput& ctrl, const core::Vector6& eta,
-                           const core::Vector6& nu, const core::Vector6& err, const core::ThrusterVector& thrust_n) {
-  len_ = 0U;
-  put(tick);
-  put(static_cast<double>(tick) * dt_s_);
-  for (int i = 0; i < 6; ++i) put(ctrl.reference.eta_d[i]);
-  for (int i = 0; i < 6; ++i) put(eta[i]);
-  for (int i = 0; i < 6; ++i) put(nu[i]);
-  for (int i = 0; i < 6; ++i) put(err[i]);
-  for (int i = 0; i < 6; ++i) put(ctrl.control.tau_body[i]);
-  for (int i = 0; i < 6; ++i) put(ctrl.allocation.achieved[i]);
-  for (int i = 0; i < n_; ++i) put(thrust_n[i]);
-  for (int i = 0; i < n_; ++i) put(ctrl.allocation.command[i]);
-  put(ctrl.control.w_norm);
-  put(ctrl.control.v_norm);
-  put(static_cast<std::uint64_t>(ctrl.allocation.saturated ? 1U : 0U));
-  put(static_cast<std::uint64_t>(ctrl.faults));
-  line_[len_++] = '\n';
-  static_cast<void>(std::fwrite(line_, 1, len_, file_));
+                           const core::Vector6& nu, const core::Vector6& err,
+                           const core::ThrusterVector& thrust_n) {
+  line_.clear();
+  line_.put(tick);
+  line_.put(static_cast<double>(tick) * dt_s_);
+  for (int i = 0; i < 6; ++i)
+    line_.put(ctrl.reference.eta_d[i]);
+  for (int i = 0; i < 6; ++i)
+    line_.put(eta[i]);
+  for (int i = 0; i < 6; ++i)
+    line_.put(nu[i]);
+  for (int i = 0; i < 6; ++i)
+    line_.put(err[i]);
+  for (int i = 0; i < 6; ++i)
+    line_.put(ctrl.control.tau_body[i]);
+  for (int i = 0; i < 6; ++i)
+    line_.put(ctrl.allocation.achieved[i]);
+  for (int i = 0; i < n_; ++i)
+    line_.put(thrust_n[i]);
+  for (int i = 0; i < n_; ++i)
+    line_.put(ctrl.allocation.command[i]);
+  line_.put(ctrl.control.w_norm);
+  line_.put(ctrl.control.v_norm);
+  line_.put(static_cast<std::uint64_t>(ctrl.allocation.saturated ? 1U : 0U));
+  line_.put(static_cast<std::uint64_t>(ctrl.faults));
+  static_cast<void>(line_.writeTo(file_));
 }
 
 void RunRecorder::add(std::uint64_t tick, const core::CoreOutput& ctrl, const core::Vector6& eta,

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/ControlCore.hpp"
+#include "telemetry/CsvLine.hpp"
 
 namespace auv::sim {
 
@@ -50,8 +51,6 @@ class RunRecorder {
   void writeHeader();
   void writeRow(std::uint64_t tick, const core::CoreOutput& ctrl, const core::Vector6& eta, const core::Vector6& nu,
                 const core::Vector6& err, const core::ThrusterVector& thrust_n);
-  void put(double v);
-  void put(std::uint64_t v);
 
   std::string csv_path_;
   std::FILE* file_ = nullptr;
@@ -65,8 +64,7 @@ class RunRecorder {
   double effort_sum_sq_ = 0.0;
   std::uint64_t saturated_ = 0U;
   RunMetrics m_{};
-  char line_[8192]{};
-  std::size_t len_ = 0U;
+  telemetry::CsvLine line_{};
 };
 
 }  // namespace auv::sim

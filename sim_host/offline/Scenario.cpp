@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "config/ConfigPath.hpp"
 #include "config/TomlFile.hpp"
 #include "config/TomlReader.hpp"
 
@@ -38,9 +39,10 @@ constexpr std::array<config::EnumName<VehicleKind>, 2> kVehicles{
     {{"npsauv", VehicleKind::kNpsAuv}, {"bluerov2_heavy", VehicleKind::kBlueRov2Heavy}}};
 constexpr std::array<config::EnumName<NpsVariant>, 2> kVariants{
     {{"mss", NpsVariant::kMss}, {"corrected", NpsVariant::kCorrected}}};
-constexpr std::array<config::EnumName<ThrusterDynamics>, 3> kDynamics{{{"static", ThrusterDynamics::kStatic},
-                                                                      {"first_order", ThrusterDynamics::kFirstOrder},
-                                                                      {"third_order", ThrusterDynamics::kThirdOrderVonBenzon}}};
+constexpr std::array<config::EnumName<ThrusterDynamics>, 3> kDynamics{
+    {{"static", ThrusterDynamics::kStatic},
+     {"first_order", ThrusterDynamics::kFirstOrder},
+     {"third_order", ThrusterDynamics::kThirdOrderVonBenzon}}};
 constexpr std::array<config::EnumName<CurrentMode>, 2> kCurrentModes{
     {{"constant", CurrentMode::kConstant}, {"gauss_markov", CurrentMode::kGaussMarkov}}};
 constexpr std::array<config::EnumName<ControllerKind>, 3> kControllers{
@@ -51,32 +53,6 @@ std::string shortest(double v) {
   char buf[32];
   const std::to_chars_result r = std::to_chars(buf, buf + sizeof(buf), v);
   return std::string(buf, r.ptr);
-}
-
-std::string resolve(const std::string& scenario_file, const std::string& relative) {
-  const std::filesystem::path p(relative);
-  if (p.is_absolute()) {
-    return relative;
-  }
-  return (std::filesystem::path(scenario_file).parent_path() / p).lexically_normal().string();
-}
-
-/// Merge a referenced file's errors (they name their own file) and, if it was rejected, say which scenario
-/// key pointed at it, so the scenario error names the scenario file, the key and the reason.
-template <class T>
-bool take(config::Loaded<T>&& loaded, T& out, std::vector<config::ConfigError>& errors, const std::string& path,
-          const char* key, const std::string& resolved) {
-  for (config::ConfigError& e : loaded.errors) {
-    errors.push_back(std::move(e));
-  }
-  if (loaded.ok()) {
-    out = std::move(*loaded.value);
-    return true;
-  }
-  const bool unreadable = !std::filesystem::is_regular_file(resolved);
-  errors.push_back({path, std::string("scenario.") + key,
-                    (unreadable ? "cannot read " : "rejected (see its errors): ") + resolved});
-  return false;
 }
 
 void readScenarioTable(TomlReader& s, Scenario& out) {
@@ -145,7 +121,8 @@ config::Loaded<Scenario> loadScenario(const std::string& path) {
   }
   if (std::optional<TomlReader> t = root.table("thruster_model", Presence::kOptional)) {
     t->readEnum("dynamics", sc.thruster_dynamics, Presence::kOptional, kDynamics);
-    t->readDouble("time_constant_s", sc.thruster_time_constant_s, Presence::kOptional, NumberCheck::nonNegative());
+    t->readDouble("time_constant_s", sc.thruster_time_constant_s, Presence::kOptional,
+                  NumberCheck::nonNegative());
     t->readDouble("command_timeout_s", sc.command_timeout_s, Presence::kOptional, NumberCheck::nonNegative());
     t->finish();
   }
@@ -156,13 +133,15 @@ config::Loaded<Scenario> loadScenario(const std::string& path) {
     c->readDouble("speed_m_s", cp.speed_m_s, Presence::kRequired, NumberCheck::closed(0.0, 5.0));
     c->readDouble("direction_rad", cp.direction_rad, Presence::kRequired);
     c->readDouble("vertical_m_s", cp.vertical_m_s, Presence::kOptional, NumberCheck::closed(-1.0, 1.0));
-    c->readDouble("speed_time_constant_s", cp.speed_time_constant_s, Presence::kOptional, NumberCheck::positive());
+    c->readDouble("speed_time_constant_s", cp.speed_time_constant_s, Presence::kOptional,
+                  NumberCheck::positive());
     c->readDouble("speed_sigma_m_s", cp.speed_sigma_m_s, Presence::kOptional, NumberCheck::nonNegative());
     c->readDouble("speed_min_m_s", cp.speed_min_m_s, Presence::kOptional, NumberCheck::nonNegative());
     c->readDouble("speed_max_m_s", cp.speed_max_m_s, Presence::kOptional, NumberCheck::nonNegative());
     c->readDouble("direction_time_constant_s", cp.direction_time_constant_s, Presence::kOptional,
                   NumberCheck::positive());
-    c->readDouble("direction_sigma_rad", cp.direction_sigma_rad, Presence::kOptional, NumberCheck::nonNegative());
+    c->readDouble("direction_sigma_rad", cp.direction_sigma_rad, Presence::kOptional,
+                  NumberCheck::nonNegative());
     c->readDouble("direction_max_deviation_rad", cp.direction_max_deviation_rad, Presence::kOptional,
                   NumberCheck::nonNegative());
     std::int64_t seed = 1;
@@ -208,17 +187,18 @@ config::Loaded<Scenario> loadScenario(const std::string& path) {
 
   bool firmware_ok = false;
   if (!sc.firmware_file.empty()) {
-    sc.firmware_file = resolve(path, sc.firmware_file);
-    if (take(config::loadFirmware(sc.firmware_file), sc.firmware, errors, path, "firmware", sc.firmware_file)) {
+    sc.firmware_file = config::resolveBeside(path, sc.firmware_file);
+    if (config::takeNamedFile(config::loadFirmware(sc.firmware_file), sc.firmware, errors, path,
+                              "scenario.firmware", sc.firmware_file)) {
       sc.core = sc.firmware.core;
       firmware_ok = true;
     }
   }
   bool plant_thrusters_ok = false;
   if (!sc.thrusters_file.empty()) {
-    sc.thrusters_file = resolve(path, sc.thrusters_file);
-    plant_thrusters_ok =
-        take(config::loadThrusters(sc.thrusters_file), sc.plant_thrusters, errors, path, "thrusters", sc.thrusters_file);
+    sc.thrusters_file = config::resolveBeside(path, sc.thrusters_file);
+    plant_thrusters_ok = config::takeNamedFile(config::loadThrusters(sc.thrusters_file), sc.plant_thrusters,
+                                               errors, path, "scenario.thrusters", sc.thrusters_file);
   }
   if (firmware_ok && plant_thrusters_ok && sc.plant_thrusters.layout.count != sc.core.thrusters.count) {
     errors.push_back({path, "scenario.thrusters",
@@ -227,8 +207,9 @@ config::Loaded<Scenario> loadScenario(const std::string& path) {
                           std::to_string(sc.core.thrusters.count) + ": ThrusterCmd slots would not match"});
   }
   if (plant_thrusters_ok && sc.esc_fault_thruster >= sc.plant_thrusters.layout.count) {
-    errors.push_back({path, "esc_fault.thruster",
-                      "the plant has only " + std::to_string(sc.plant_thrusters.layout.count) + " thrusters"});
+    errors.push_back(
+        {path, "esc_fault.thruster",
+         "the plant has only " + std::to_string(sc.plant_thrusters.layout.count) + " thrusters"});
   }
   if (firmware_ok && sc.duration_s > 0.0) {
     // The Arm frame must come after the supervisor left boot (boot_fresh_samples consecutive fresh samples,
@@ -236,10 +217,10 @@ config::Loaded<Scenario> loadScenario(const std::string& path) {
     const double dt = sc.dt();
     const std::uint64_t earliest = static_cast<std::uint64_t>(sc.firmware.boot_fresh_samples) + 1U;
     if (sc.armTick() < earliest) {
-      errors.push_back({path, "operator.arm_at_s",
-                        "must be >= (boot_fresh_samples + 1) * dt = " + shortest(static_cast<double>(earliest) * dt) +
-                            " s (the firmware is still booting before that), got " + shortest(sc.arm_at_s) +
-                            arm_line});
+      errors.push_back(
+          {path, "operator.arm_at_s",
+           "must be >= (boot_fresh_samples + 1) * dt = " + shortest(static_cast<double>(earliest) * dt) +
+               " s (the firmware is still booting before that), got " + shortest(sc.arm_at_s) + arm_line});
     } else if (sc.arm_at_s >= sc.duration_s) {
       errors.push_back({path, "operator.arm_at_s",
                         "must be shorter than scenario.duration_s (the law would never run), got " +
