@@ -2,6 +2,9 @@
 #include "runtime/TelemetryWriter.hpp"
 
 #include <chrono>
+#include <thread>
+
+#include "hal/linux/RealtimeSetup.hpp"
 
 namespace auv::runtime {
 
@@ -18,20 +21,35 @@ void TelemetryWriter::drain() {
   }
 }
 
-void TelemetryWriter::start() {
-  thread_ = std::thread([this] {
-    while (!done_.load(std::memory_order_acquire)) {
-      drain();
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
+void TelemetryWriter::run() {
+  while (!done_.load(std::memory_order_acquire)) {
     drain();
-  });
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  drain();
+}
+
+void* TelemetryWriter::entry(void* self) {
+  static_cast<TelemetryWriter*>(self)->run();
+  return nullptr;
+}
+
+bool TelemetryWriter::start() {
+  hal::linux_backend::RealtimeThreadOptions normal;
+  normal.fifo_priority = 0;
+  normal.cpu = -1;
+  normal.stack_bytes = 256U * 1024U;  // [byte] fopen/fwrite/to_chars need a few kB
+  const hal::linux_backend::RealtimeThreadStart t = hal::linux_backend::RealtimeSetup::startThread(normal, entry, this);
+  started_ = t.started;
+  thread_ = t.thread;
+  return started_;
 }
 
 bool TelemetryWriter::finish() {
   done_.store(true, std::memory_order_release);
-  if (thread_.joinable()) {
-    thread_.join();
+  if (started_) {
+    static_cast<void>(hal::linux_backend::RealtimeSetup::joinThread(thread_));
+    started_ = false;
   }
   drain();
   return csv_.close();

@@ -3,9 +3,10 @@
 // it; if it falls behind, the ring refuses rows and the loop counts them.
 #pragma once
 
+#include <pthread.h>
+
 #include <atomic>
 #include <string>
-#include <thread>
 
 #include "runtime/FirmwareLoop.hpp"
 #include "telemetry/TelemetryCsv.hpp"
@@ -22,18 +23,23 @@ class TelemetryWriter {
   TelemetryWriter& operator=(const TelemetryWriter&) = delete;
 
   [[nodiscard]] bool ok() const { return csv_.ok(); }
-  void start();
+  /// Starts the writer thread (normal priority, 256 KiB stack: little to lock under mlockall). False if the
+  /// thread could not be created.
+  [[nodiscard]] bool start();
   /// Drains what is left, closes the file and joins. Returns false on a write error.
   bool finish();
   [[nodiscard]] std::uint64_t rows() const { return csv_.rows(); }
 
  private:
   void drain();
+  void run();
+  static void* entry(void* self);
 
   TelemetryRing* ring_;
   telemetry::TelemetryCsv csv_;
   std::atomic<bool> done_{false};
-  std::thread thread_;
+  bool started_ = false;
+  pthread_t thread_{};
 };
 
 }  // namespace auv::runtime

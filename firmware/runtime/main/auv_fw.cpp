@@ -24,6 +24,7 @@
 #include "protocol/NavStateCodec.hpp"
 #include "runtime/FirmwareLoop.hpp"
 #include "runtime/RunSummary.hpp"
+#include "runtime/SystemTuning.hpp"
 #include "runtime/TelemetryWriter.hpp"
 
 namespace {
@@ -150,7 +151,19 @@ int main(int argc, char** argv) {
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
 
+  // Touch every slot of the telemetry ring once, so the loop never takes a first-touch page fault on it.
+  {
+    const auv::telemetry::TelemetryRecord blank{};
+    auv::telemetry::TelemetryRecord sink{};
+    for (std::size_t i = 0; i < g_ring.capacity(); ++i) {
+      static_cast<void>(g_ring.tryPush(blank));
+    }
+    while (g_ring.tryPop(sink)) {
+    }
+  }
   lb::RealtimeThreadOptions rt;
+  rt.stack_bytes = 256U * 1024U;  // [byte] the loop needs a few kB; a small stack is little to lock
+  auv::runtime::CpuDmaLatency dma_latency;
   if (no_rt) {
     rt.fifo_priority = 0;
     rt.cpu = -1;
@@ -158,15 +171,22 @@ int main(int argc, char** argv) {
     warn("mlockall", lb::RealtimeSetup::lockMemory());
     rt.fifo_priority = fw.fifo_priority;
     rt.cpu = fw.cpu;
-  }
-  if (writer) {
-    writer->start();
+    if (!dma_latency.hold()) {
+      std::cerr << "warning: " << dma_latency.why() << "\n";
+    }
+    const std::array<char, 200> throttling = auv::runtime::rtThrottlingWarning();
+    if (throttling[0] != '\0') {
+      std::cerr << "warning: " << throttling.data() << "\n";
+    }
   }
   LoopContext ctx{&loop};
   const lb::RealtimeThreadStart started = lb::RealtimeSetup::startThread(rt, loopEntry, &ctx);
   if (!started.started) {
     std::cerr << "auv_fw: cannot start the loop thread: " << started.creation.text() << "\n";
     return 2;
+  }
+  if (writer && !writer->start()) {
+    std::cerr << "warning: telemetry writer thread could not start: no telemetry CSV\n";
   }
   if (rt.fifo_priority > 0) {
     warn("SCHED_FIFO", started.scheduling);
