@@ -16,7 +16,7 @@ constexpr std::uint64_t kNsPerUs = 1000U;
 /// Touch a stack region once so the loop never takes a page fault growing its stack (rt-and-can.md §2;
 /// with mlockall(MCL_FUTURE) the pages then stay resident).
 void prefaultStack() {
-  constexpr std::size_t kBytes = 64U * 1024U;  //!< [byte] far above the loop's need (a few kB)
+  constexpr std::size_t kBytes = std::size_t{64} * 1024U;  //!< [byte] far above the loop's need (a few kB)
   volatile unsigned char buffer[kBytes];
   for (std::size_t i = 0; i < kBytes; i += 4096U) {
     buffer[i] = 0U;
@@ -47,7 +47,8 @@ void FirmwareLoop::iterate(std::uint64_t now_ns) {
   link_was_up_ = up;
   link_up_pub_.store(up, std::memory_order_relaxed);
   state_pub_.store(static_cast<std::uint8_t>(t.state), std::memory_order_relaxed);
-  if (ring_ != nullptr && telemetry::TelemetryRecord::selects(t, options_.telemetry_every, options_.lock_step)) {
+  if (ring_ != nullptr &&
+      telemetry::TelemetryRecord::selects(t, options_.telemetry_every, options_.lock_step)) {
     if (ring_->tryPush(telemetry::TelemetryRecord::fromNode(t, options_.lock_step))) {
       ++stats_.telemetry_pushed;
     } else {
@@ -58,8 +59,8 @@ void FirmwareLoop::iterate(std::uint64_t now_ns) {
   ++stats_.iterations;
   stats_.worst_step_ns = std::max(stats_.worst_step_ns, done - now_ns);
   timing_.last_iteration_done_ns = done;
-  timing_.worst_step_us = static_cast<std::uint32_t>(
-      std::min<std::uint64_t>(stats_.worst_step_ns / kNsPerUs, 0xFFFF'FFFFU));
+  timing_.worst_step_us =
+      static_cast<std::uint32_t>(std::min<std::uint64_t>(stats_.worst_step_ns / kNsPerUs, 0xFFFF'FFFFU));
 }
 
 void FirmwareLoop::run(const std::atomic<bool>& stop) {

@@ -20,13 +20,15 @@ CpuDmaLatency::~CpuDmaLatency() {
 bool CpuDmaLatency::hold() {
   fd_ = ::open("/dev/cpu_dma_latency", O_WRONLY | O_CLOEXEC);
   if (fd_ < 0) {
-    std::snprintf(why_.data(), why_.size(), "/dev/cpu_dma_latency: %s (CPU idle states stay enabled)",
-                  std::strerror(errno));
+    static_cast<void>(std::snprintf(why_.data(), why_.size(),
+                                    "/dev/cpu_dma_latency: %s (CPU idle states stay enabled)",
+                                    std::strerror(errno)));
     return false;
   }
   const std::int32_t zero_us = 0;  // [µs] the kernel's PM QoS takes a binary s32
   if (::write(fd_, &zero_us, sizeof(zero_us)) != static_cast<ssize_t>(sizeof(zero_us))) {
-    std::snprintf(why_.data(), why_.size(), "/dev/cpu_dma_latency: write: %s", std::strerror(errno));
+    static_cast<void>(
+        std::snprintf(why_.data(), why_.size(), "/dev/cpu_dma_latency: write: %s", std::strerror(errno)));
     static_cast<void>(::close(fd_));
     fd_ = -1;
     return false;
@@ -44,10 +46,11 @@ std::array<char, 200> rtThrottlingWarning() {
   const int n = std::fscanf(f, "%ld", &runtime_us);
   static_cast<void>(std::fclose(f));
   if (n == 1 && runtime_us >= 0) {
-    std::snprintf(out.data(), out.size(),
-                  "RT throttling is on (kernel.sched_rt_runtime_us = %ld): SCHED_FIFO may be stopped for the rest "
-                  "of a second; set it to -1 on the vehicle computer",
-                  runtime_us);
+    static_cast<void>(std::snprintf(
+        out.data(), out.size(),
+        "RT throttling is on (kernel.sched_rt_runtime_us = %ld): SCHED_FIFO may be stopped for the rest "
+        "of a second; set it to -1 on the vehicle computer",
+        runtime_us));
   }
   return out;
 }

@@ -8,11 +8,13 @@
 
 namespace auv::runtime {
 
-TelemetryWriter::TelemetryWriter(TelemetryRing& ring, const std::string& path, int thruster_count, double dt_s,
-                                 std::uint32_t every, bool lock_step)
+TelemetryWriter::TelemetryWriter(TelemetryRing& ring, const std::string& path, int thruster_count,
+                                 double dt_s, std::uint32_t every, bool lock_step)
     : ring_(&ring), csv_(path, thruster_count, dt_s, every, lock_step) {}
 
-TelemetryWriter::~TelemetryWriter() { static_cast<void>(finish()); }
+TelemetryWriter::~TelemetryWriter() {
+  static_cast<void>(finish());
+}
 
 void TelemetryWriter::drain() {
   telemetry::TelemetryRecord r;
@@ -38,8 +40,9 @@ bool TelemetryWriter::start() {
   hal::linux_backend::RealtimeThreadOptions normal;
   normal.fifo_priority = 0;
   normal.cpu = -1;
-  normal.stack_bytes = 256U * 1024U;  // [byte] fopen/fwrite/to_chars need a few kB
-  const hal::linux_backend::RealtimeThreadStart t = hal::linux_backend::RealtimeSetup::startThread(normal, entry, this);
+  normal.stack_bytes = std::size_t{256} * 1024U;  // [byte] fopen/fwrite/to_chars need a few kB
+  const hal::linux_backend::RealtimeThreadStart t =
+      hal::linux_backend::RealtimeSetup::startThread(normal, entry, this);
   started_ = t.started;
   thread_ = t.thread;
   return started_;

@@ -162,7 +162,7 @@ int main(int argc, char** argv) {
     }
   }
   lb::RealtimeThreadOptions rt;
-  rt.stack_bytes = 256U * 1024U;  // [byte] the loop needs a few kB; a small stack is little to lock
+  rt.stack_bytes = std::size_t{256} * 1024U;  // [byte] the loop needs a few kB; a small stack is little to lock
   auv::runtime::CpuDmaLatency dma_latency;
   if (no_rt) {
     rt.fifo_priority = 0;
