@@ -59,7 +59,7 @@ class CoreControlLaw final : public ControlLaw {
  private:
   void applyFaulted() {
     for (int i = 0; i < core::kMaxThrusters; ++i) {
-      core_.setThrusterEnabled(i, ((faulted_ >> i) & 1U) == 0U);
+      core_.setThrusterEnabled(i, ((static_cast<unsigned>(faulted_) >> static_cast<unsigned>(i)) & 1U) == 0U);
     }
   }
 
