@@ -20,7 +20,7 @@ fw_rel=$(sed -n 's/^firmware *= *"\([^"]*\)".*/\1/p' "$scenario" | head -n1)
 [[ -n $fw_rel ]] || { echo "demo.sh: $scenario names no firmware file" >&2; exit 1; }
 firmware=$(cd "$(dirname "$scenario")" && realpath -m "$fw_rel")
 
-echo "== 1/3 offline closed loop: nn, pd, ct (${duration:-full} s)"
+echo "== 1/3 offline closed loop: nn, pd, ct (${duration:+$duration s}${duration:-full scenario length})"
 "$build/sim_host/offline/auv_offline" --scenario "$scenario" --out "$out/offline" ${duration:+--duration-s "$duration"} \
   > "$out/offline_metrics.md"
 
