@@ -43,12 +43,12 @@ class CoreControlLaw final : public ControlLaw {
   /// thrusters out. Fixed-size: no heap.
   [[nodiscard]] bool reset(const core::Vector6& eta) override {
     const bool ok = core_.init(params_, eta);
-    applyFaulted();
+    core_.setDisabledThrusters(faulted_);
     return ok;
   }
   void setFaultedThrusters(std::uint8_t mask) override {
     faulted_ = mask;
-    applyFaulted();
+    core_.setDisabledThrusters(faulted_);
   }
   [[nodiscard]] const core::CoreOutput& step(const core::Measurement& measurement, std::uint64_t tick) override {
     return core_.step(measurement, tick);
@@ -57,12 +57,6 @@ class CoreControlLaw final : public ControlLaw {
   [[nodiscard]] const core::ControlCore& core() const { return core_; }
 
  private:
-  void applyFaulted() {
-    for (int i = 0; i < core::kMaxThrusters; ++i) {
-      core_.setThrusterEnabled(i, ((static_cast<unsigned>(faulted_) >> static_cast<unsigned>(i)) & 1U) == 0U);
-    }
-  }
-
   core::CoreParams params_{};
   core::ControlCore core_{};
   std::uint8_t faulted_ = 0U;

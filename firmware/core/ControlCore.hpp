@@ -49,6 +49,8 @@ class ControlCore {
 
   /// Run-time thruster failure / recovery: the allocator rebuilds its pseudo-inverse without allocating.
   void setThrusterEnabled(int index, bool enabled) { allocator_.setThrusterEnabled(index, enabled); }
+  /// Bit i set = thruster i out of the allocation (ControlAllocator::setDisabledThrusters).
+  void setDisabledThrusters(ThrusterMask disabled) { allocator_.setDisabledThrusters(disabled); }
   /// Switch the reference to hold the given pose (smoothly, through the reference filter).
   void holdAt(const Vector6& eta) { reference_.holdAt(eta); }
 

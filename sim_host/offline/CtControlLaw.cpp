@@ -23,9 +23,7 @@ bool CtControlLaw::reset(const core::Vector6& eta) {
 
 void CtControlLaw::setFaultedThrusters(std::uint8_t mask) {
   faulted_ = mask;
-  for (int i = 0; i < core::kMaxThrusters; ++i) {
-    allocator_.setThrusterEnabled(i, ((static_cast<unsigned>(faulted_) >> static_cast<unsigned>(i)) & 1U) == 0U);
-  }
+  allocator_.setDisabledThrusters(faulted_);
 }
 
 const core::CoreOutput& CtControlLaw::step(const core::Measurement& measurement, std::uint64_t tick) {

@@ -274,6 +274,23 @@ void ControlAllocator::setThrusterEnabled(int index, bool enabled) {
   rebuild();
 }
 
+void ControlAllocator::setDisabledThrusters(ThrusterMask disabled) {
+  if (!initialised_) {
+    return;
+  }
+  const ThrusterMask next = firstThrustersMask(layout_.count) & ~disabled;
+  if (next == enabled_) {
+    return;
+  }
+  for (int i = 0; i < layout_.count; ++i) {
+    if (bit(enabled_ & ~next, i)) {
+      prev_n_(i) = 0.0;  // a thruster taken out restarts from 0 when it comes back
+    }
+  }
+  enabled_ = next;
+  rebuild();
+}
+
 bool ControlAllocator::thrusterEnabled(int index) const {
   return initialised_ && index >= 0 && index < layout_.count && bit(enabled_, index);
 }

@@ -35,6 +35,9 @@ class ControlAllocator {
   /// fixed storage (no heap). A disabled thruster gets thrust 0 and command 0 at once (rate limit not
   /// applied to a failed unit) and restarts from 0 when re-enabled. Out-of-range index: ignored.
   void setThrusterEnabled(int index, bool enabled);
+  /// The same for a whole set (e.g. an ESC fault report): bit i set = thruster i out, cleared = in. One
+  /// rebuild when the set changes, none otherwise; bits beyond the layout are ignored.
+  void setDisabledThrusters(ThrusterMask disabled);
   [[nodiscard]] bool thrusterEnabled(int index) const;
 
   [[nodiscard]] const EffectivenessMatrix& effectiveness() const { return b_; }

@@ -349,6 +349,28 @@ TEST(ControlAllocator, ThrusterRemovalKeepsFeasibleWrenchAndReenableRestores) {
   EXPECT_EQ(a.activeCount(), 8);
 }
 
+TEST(ControlAllocator, ADisabledSetEqualsDisablingEachOne) {
+  ControlAllocator by_mask;
+  ControlAllocator one_by_one;
+  ASSERT_TRUE(by_mask.init(test::blueRov2Heavy(), AllocationParams{}));
+  ASSERT_TRUE(one_by_one.init(test::blueRov2Heavy(), AllocationParams{}));
+  Vector6 tau;
+  tau << 30.0, -15.0, 20.0, 1.5, -1.0, 2.0;
+  by_mask.setDisabledThrusters(0x21U | 0x100U);  // thrusters 0 and 5; bit 8 is beyond the layout: ignored
+  one_by_one.setThrusterEnabled(0, false);
+  one_by_one.setThrusterEnabled(5, false);
+  EXPECT_EQ(by_mask.activeCount(), 6);
+  EXPECT_FALSE(by_mask.thrusterEnabled(0));
+  EXPECT_FALSE(by_mask.thrusterEnabled(5));
+  const AllocationResult a = by_mask.allocate(tau);
+  const AllocationResult b = one_by_one.allocate(tau);
+  EXPECT_EQ(a.thrust_n, b.thrust_n);
+  EXPECT_EQ(a.command, b.command);
+  EXPECT_EQ(a.thrust_n(0), 0.0);
+  by_mask.setDisabledThrusters(0U);
+  EXPECT_EQ(by_mask.activeCount(), 8) << "a cleared set brings every thruster back";
+}
+
 TEST(ControlAllocator, LosingRankFlagsInfeasibleAndStaysWithinLimits) {
   ControlAllocator a;
   ASSERT_TRUE(a.init(test::blueRov2Heavy(), AllocationParams{}));
