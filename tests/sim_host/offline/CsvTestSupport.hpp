@@ -1,5 +1,6 @@
-// CsvTestSupport.hpp — small helpers for the closed-loop tests: read a whole file, split a CSV into a header
-// and numeric rows, find a column. Test-only (heap and iostreams are fine here).
+// CsvTestSupport.hpp — small helpers for the closed-loop tests: load a scenario or fail the test, read a whole
+// file, a temp path, split a CSV into a header and numeric rows, find a column. Test-only (heap and iostreams
+// are fine here).
 #pragma once
 
 #include <cmath>
@@ -10,7 +11,20 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
+#include "sim_host/offline/Scenario.hpp"
+
 namespace auv::sim::testing {
+
+/// The scenario, or a default one after reporting every load error as a test failure.
+inline Scenario loadOrDie(const std::string& path) {
+  config::Loaded<Scenario> l = loadScenario(path);
+  for (const config::ConfigError& e : l.errors) {
+    ADD_FAILURE() << e.message();
+  }
+  return l.ok() ? *l.value : Scenario{};
+}
 
 inline std::string slurp(const std::string& path) {
   std::string out;

@@ -11,38 +11,16 @@
 
 #include "sim_host/offline/OfflineRun.hpp"
 #include "sim_host/offline/Scenario.hpp"
+#include "tests/sim_host/offline/CsvTestSupport.hpp"
 
 namespace auv::sim {
 namespace {
 
 const std::string kConfig = AUV_CONFIG_DIR;
 
-Scenario loadOrDie(const std::string& path) {
-  config::Loaded<Scenario> l = loadScenario(path);
-  for (const config::ConfigError& e : l.errors) {
-    ADD_FAILURE() << e.message();
-  }
-  return l.ok() ? *l.value : Scenario{};
-}
-
-std::string slurp(const std::string& path) {
-  std::string out;
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) {
-    return out;
-  }
-  char buf[65536];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof(buf), f)) > 0) {
-    out.append(buf, n);
-  }
-  static_cast<void>(std::fclose(f));
-  return out;
-}
-
-std::string tempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("auv_offline_test_" + name)).string();
-}
+using testing::loadOrDie;
+using testing::slurp;
+using testing::tempPath;
 
 TEST(OfflineClosedLoopTest, PaperScenarioNnBeatsPdInEveryDofWithBoundedSignals) {
   Scenario sc = loadOrDie(kConfig + "/scenarios/npsauv_paper.toml");

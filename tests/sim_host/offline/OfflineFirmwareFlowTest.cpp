@@ -23,13 +23,7 @@ using testing::tempPath;
 
 const std::string kConfig = AUV_CONFIG_DIR;
 
-Scenario loadOrDie(const std::string& path) {
-  config::Loaded<Scenario> l = loadScenario(path);
-  for (const config::ConfigError& e : l.errors) {
-    ADD_FAILURE() << e.message();
-  }
-  return l.ok() ? *l.value : Scenario{};
-}
+using testing::loadOrDie;
 
 constexpr double kArmedState = 2.0;  // protocol::ControllerState::kArmed on the wire / in the CSV
 
