@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "app/ControllerNode.hpp"
@@ -123,7 +124,8 @@ struct Rig {
   /// Boot (10 samples), Disarm, Arm: returns the tick of the first armed sample.
   std::uint32_t arm() {
     for (std::uint32_t k = 0; k < 10; ++k) {
-      if (k == 0) peer.op(protocol::OperatorCommand::kDisarm);
+      if (k == 0)
+        peer.op(protocol::OperatorCommand::kDisarm);
       sample(k);
     }
     EXPECT_EQ(node.supervisor().state(), SupervisorState::kDisarmed);
@@ -174,7 +176,8 @@ TEST(ControllerNode, ArmsOnADisarmArmEdgeResetsTheLawAtThatSampleAndEngages) {
   core::Vector6 pose;
   pose << 1.0, -2.0, 3.0, 0.1, -0.05, 0.2;
   for (std::uint32_t k = 0; k < 10; ++k) {
-    if (k == 0) r.peer.op(protocol::OperatorCommand::kDisarm);
+    if (k == 0)
+      r.peer.op(protocol::OperatorCommand::kDisarm);
     r.sample(k);
   }
   r.peer.op(protocol::OperatorCommand::kArm);
@@ -190,13 +193,15 @@ TEST(ControllerNode, ArmsOnADisarmArmEdgeResetsTheLawAtThatSampleAndEngages) {
   EXPECT_EQ(r.peer.cmds[0].nav_tick, 10U);
   r.sample(11);
   r.sample(12);
-  EXPECT_EQ(r.law.ticks, (std::vector<std::uint64_t>{10U, 11U, 12U})) << "lock-step: the law's tick is NavTick";
+  EXPECT_EQ(r.law.ticks, (std::vector<std::uint64_t>{10U, 11U, 12U}))
+      << "lock-step: the law's tick is NavTick";
   EXPECT_EQ(r.law.resets.size(), 1U);
 }
 
 TEST(ControllerNode, ArmWithoutAPrecedingDisarmIsRefused) {
   Rig r;
-  for (std::uint32_t k = 0; k < 12; ++k) r.sample(k);
+  for (std::uint32_t k = 0; k < 12; ++k)
+    r.sample(k);
   r.peer.op(protocol::OperatorCommand::kArm);  // the first operator frame: no edge
   r.sample(12);
   r.sample(13);
@@ -294,7 +299,8 @@ TEST(ControllerNode, OutOfRangeNavigationIsRejectedTrackingContinuesAndPersistin
     m.tick = tick;
     hal::CanFrame f{};
     ASSERT_EQ(protocol::NavStateCodec::encode(m, r.peer.nav_counter.next(), f), protocol::EncodeStatus::kOk);
-    // PosX raw = INT32_MIN: outside the ±100 km envelope (the fixed-point wire's stand-in for a non-finite value).
+    // PosX raw = INT32_MIN: outside the ±100 km envelope (the fixed-point wire's stand-in for a non-finite
+    // value).
     f.data[8] = 0x00U;
     f.data[9] = 0x00U;
     f.data[10] = 0x00U;
@@ -316,10 +322,12 @@ TEST(ControllerNode, OutOfRangeNavigationIsRejectedTrackingContinuesAndPersistin
   std::uint64_t fault_at = 0U;
   for (std::uint32_t k = 13; k < 40 && fault_at == 0U; ++k) {
     invalid(k);
-    if (r.iterate(k * kMs).state == SupervisorState::kFault) fault_at = k * kMs;
+    if (r.iterate(k * kMs).state == SupervisorState::kFault)
+      fault_at = k * kMs;
   }
   ASSERT_NE(fault_at, 0U);
-  EXPECT_LE(fault_at - 12 * kMs, 20 * kMs + kMs) << "within nav_timeout + one period of the last valid sample";
+  EXPECT_LE(fault_at - 12 * kMs, 20 * kMs + kMs)
+      << "within nav_timeout + one period of the last valid sample";
   EXPECT_TRUE(r.peer.cmds.back().command.isZero(0.0));
 }
 
@@ -343,8 +351,10 @@ TEST(ControllerNode, StatusFramesEveryTenIterationsCarryStateAndLoopTiming) {
   r.timing.worst_step_us = 123U;
   std::vector<protocol::ControllerStatusMsg> seen;
   for (std::uint32_t k = 0; k < 30; ++k) {
-    if (k == 0) r.peer.op(protocol::OperatorCommand::kDisarm);
-    if (k == 20) r.peer.op(protocol::OperatorCommand::kArm);
+    if (k == 0)
+      r.peer.op(protocol::OperatorCommand::kDisarm);
+    if (k == 20)
+      r.peer.op(protocol::OperatorCommand::kArm);
     r.sample(k);
     seen.insert(seen.end(), r.peer.status.begin(), r.peer.status.end());
   }
@@ -375,74 +385,80 @@ TEST(ControllerNode, AFatalCoreFaultLatchesFaultOnTheNextIteration) {
   r.arm();
   r.law.next_faults = core::kFaultNonFiniteOutput;
   r.sample(11);
-  EXPECT_EQ(r.peer.cmds.at(0).readiness, protocol::ThrusterReadiness::kStandby) << "the core zeroed this step";
+  EXPECT_EQ(r.peer.cmds.at(0).readiness, protocol::ThrusterReadiness::kStandby)
+      << "the core zeroed this step";
   r.law.next_faults = core::kFaultNone;
   const NodeTelemetry& t = r.sample(12);
   EXPECT_EQ(t.state, SupervisorState::kFault);
   EXPECT_FALSE(t.stepped);
 }
 
-TEST(ControllerNode, ShippedFirmwareConfigArmsAndEngagesTheRealCore) {
-  const config::Loaded<config::FirmwareConfig> fw =
-      config::loadFirmware(std::string(AUV_CONFIG_DIR) + "/firmware/npsauv_paper.toml");
-  ASSERT_TRUE(fw.ok());
+/// The shipped firmware config and the real core on a bus, run lock-step like the offline runner: Disarm at
+/// tick 0, Arm at 50, the sample at `off` from tick 51; `before(k)` may inject frames ahead of sample k.
+struct RealCoreRun {
+  RealCoreRun() {
+    fw = config::loadFirmware(std::string(AUV_CONFIG_DIR) + "/firmware/npsauv_paper.toml");
+    EXPECT_TRUE(fw.ok());
+    EXPECT_TRUE(law.init(fw.value->core, fw.value->initial_eta));
+    node = std::make_unique<ControllerNode>(peer.node_port, law,
+                                            fw.value->nodeConfig(config::LoopTiming::kLockStep));
+  }
+  /// One ThrusterCmd per tick (asserted), returned in tick order.
+  template <typename Before>
+  std::vector<protocol::ThrusterCmdMsg> run(std::uint32_t ticks, const core::Vector6& off, Before before) {
+    std::vector<protocol::ThrusterCmdMsg> answers;
+    LoopTiming timing{};
+    for (std::uint32_t k = 0; k < ticks; ++k) {
+      if (k == 0)
+        peer.op(protocol::OperatorCommand::kDisarm);
+      if (k == 50)
+        peer.op(protocol::OperatorCommand::kArm);
+      before(k);
+      peer.nav(k, k >= 51 ? off : core::Vector6::Zero());
+      peer.bus.setTimeNs(k * kMs);
+      timing.last_iteration_done_ns = k * kMs;
+      static_cast<void>(node->tick(k * kMs, timing));
+      peer.collect();
+      EXPECT_EQ(peer.cmds.size(), 1U) << "tick " << k;
+      answers.push_back(peer.cmds.empty() ? protocol::ThrusterCmdMsg{} : peer.cmds[0]);
+    }
+    return answers;
+  }
+  config::Loaded<config::FirmwareConfig> fw;
   CoreControlLaw law;
-  ASSERT_TRUE(law.init(fw.value->core, fw.value->initial_eta));
   Peer peer;
-  ControllerNode node(peer.node_port, law, fw.value->nodeConfig(config::LoopTiming::kLockStep));
-  LoopTiming timing{};
+  std::unique_ptr<ControllerNode> node;
+};
+
+TEST(ControllerNode, ShippedFirmwareConfigArmsAndEngagesTheRealCore) {
+  RealCoreRun r;
   core::Vector6 off;
   off << 0.5, 0.0, 0.0, 0.0, 0.0, 0.0;  // half a metre from the reference rest pose
-  std::vector<protocol::ThrusterCmdMsg> answers;
-  for (std::uint32_t k = 0; k < 60; ++k) {
-    if (k == 0) peer.op(protocol::OperatorCommand::kDisarm);
-    if (k == 50) peer.op(protocol::OperatorCommand::kArm);
-    peer.nav(k, k >= 51 ? off : core::Vector6::Zero());
-    peer.bus.setTimeNs(k * kMs);
-    timing.last_iteration_done_ns = k * kMs;
-    static_cast<void>(node.tick(k * kMs, timing));
-    peer.collect();
-    ASSERT_EQ(peer.cmds.size(), 1U);
-    answers.push_back(peer.cmds[0]);
-  }
+  const std::vector<protocol::ThrusterCmdMsg> answers = r.run(60, off, [](std::uint32_t) {});
   EXPECT_EQ(answers[49].readiness, protocol::ThrusterReadiness::kStandby);
   EXPECT_EQ(answers[59].readiness, protocol::ThrusterReadiness::kEngaged);
   EXPECT_GT(answers[59].command.cwiseAbs().maxCoeff(), 1e-3) << "an offset pose must produce thrust";
 }
 
 TEST(ControllerNode, AnEscFaultTakesTheThrusterOutAndAClearedReportBringsItBack) {
-  const config::Loaded<config::FirmwareConfig> fw =
-      config::loadFirmware(std::string(AUV_CONFIG_DIR) + "/firmware/npsauv_paper.toml");
-  ASSERT_TRUE(fw.ok());
-  CoreControlLaw law;
-  ASSERT_TRUE(law.init(fw.value->core, fw.value->initial_eta));
-  Peer peer;
-  ControllerNode node(peer.node_port, law, fw.value->nodeConfig(config::LoopTiming::kLockStep));
-  LoopTiming timing{};
+  RealCoreRun r;
   protocol::AliveCounter esc_counter;
   auto esc = [&](std::uint8_t mask) {
     protocol::EscFeedbackMsg m;
     m.fault_mask = mask;
     hal::CanFrame f{};
-    ASSERT_NE(protocol::EscFeedbackCodec::encode(m, esc_counter.next(), f), protocol::EncodeStatus::kNonFinite);
-    peer.raw(f);
+    ASSERT_NE(protocol::EscFeedbackCodec::encode(m, esc_counter.next(), f),
+              protocol::EncodeStatus::kNonFinite);
+    r.peer.raw(f);
   };
   core::Vector6 off;
   off << 0.5, 0.3, -0.2, 0.0, 0.0, 0.1;
-  std::vector<protocol::ThrusterCmdMsg> answers;
-  for (std::uint32_t k = 0; k < 90; ++k) {
-    if (k == 0) peer.op(protocol::OperatorCommand::kDisarm);
-    if (k == 50) peer.op(protocol::OperatorCommand::kArm);
-    if (k == 60) esc(0x01U);  // thruster 0 faulted
-    if (k == 75) esc(0x00U);  // and back
-    peer.nav(k, k >= 51 ? off : core::Vector6::Zero());
-    peer.bus.setTimeNs(k * kMs);
-    timing.last_iteration_done_ns = k * kMs;
-    static_cast<void>(node.tick(k * kMs, timing));
-    peer.collect();
-    ASSERT_EQ(peer.cmds.size(), 1U);
-    answers.push_back(peer.cmds[0]);
-  }
+  const std::vector<protocol::ThrusterCmdMsg> answers = r.run(90, off, [&](std::uint32_t k) {
+    if (k == 60)
+      esc(0x01U);  // thruster 0 faulted
+    if (k == 75)
+      esc(0x00U);  // and back
+  });
   EXPECT_GT(std::abs(answers[59].command[0]), 1e-3) << "before the fault thruster 0 works";
   for (std::uint32_t k = 60; k < 75; ++k) {
     EXPECT_EQ(answers[k].command[0], 0.0) << "tick " << k << ": a faulted thruster gets nothing";
@@ -450,8 +466,8 @@ TEST(ControllerNode, AnEscFaultTakesTheThrusterOutAndAClearedReportBringsItBack)
   }
   EXPECT_GT(answers[70].command.cwiseAbs().maxCoeff(), 1e-3);
   EXPECT_GT(std::abs(answers[89].command[0]), 1e-3) << "a cleared report returns the thruster";
-  EXPECT_EQ(node.stats().esc_fault_changes, 2U);
-  EXPECT_EQ(node.faultedThrusters(), 0U);
+  EXPECT_EQ(r.node->stats().esc_fault_changes, 2U);
+  EXPECT_EQ(r.node->faultedThrusters(), 0U);
 }
 
 }  // namespace
