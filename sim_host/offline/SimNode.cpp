@@ -144,9 +144,6 @@ void SimNode::applyCommand(const protocol::ThrusterCmdMsg& msg, std::uint64_t ti
     command_.setZero();
     ++stats_.standby_commands;
   }
-  if (escFaulted(tick)) {
-    command_[esc_fault_index_] = 0.0;  // a dead thruster turns no propeller, whatever it is told
-  }
   bank_.setCommands(command_, timeOf(tick));
 }
 
@@ -187,7 +184,7 @@ void SimNode::advance(std::uint64_t tick) {
   const double h = dt_s_ / static_cast<double>(substeps_);
   double t = timeOf(tick);
   if (escFaulted(tick) && command_[esc_fault_index_] != 0.0) {
-    command_[esc_fault_index_] = 0.0;  // failed on a tick without a new command (real-time mode)
+    command_[esc_fault_index_] = 0.0;  // a dead thruster turns no propeller, whatever it was told
     bank_.setCommand(esc_fault_index_, 0.0, t);
   }
   State12 x;
