@@ -13,6 +13,12 @@ option(AUV_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AUV_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(AUV_CORE_ONLY "Build only the OS-free core (bare-metal / cross check)" OFF)
 
+# Same floating-point results on every target: no fused multiply-add contraction. GCC contracts a*b+c into
+# one FMA by default in C++ wherever the target has the instruction (aarch64, the Cortex-M7's vfma.f64; not
+# x86-64's baseline SSE2), which rounds once instead of twice and makes a cross-built run differ from the
+# host's in the last bits. docs/vehicle-computer.md records the cross-vs-host comparison this buys.
+add_compile_options(-ffp-contract=off)
+
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/toolchain")
 include(AuvWarnings)
 include(AuvLibrary)

@@ -1,6 +1,19 @@
 # tests/ mirrors the source tree. Each *Test.cpp is its own GoogleTest executable (so a crash in one
 # cannot hide another); folders pick the libraries they link. Labels: unit, closedloop, hil.
-find_package(GTest REQUIRED)
+# Cross builds (toolchain/*-linux-*.cmake): Debian's libgtest-dev holds host (amd64) archives only, and
+# find_package(GTest) does not take them for the target, so GoogleTest is built from the sources Debian ships
+# in /usr/src/googletest (package googletest); its CMake creates the GTest::gtest / GTest::gtest_main aliases.
+find_package(GTest QUIET)
+if(NOT GTest_FOUND)
+  set(AUV_GTEST_SOURCE_DIR /usr/src/googletest CACHE PATH "GoogleTest sources for cross builds")
+  if(NOT EXISTS ${AUV_GTEST_SOURCE_DIR}/CMakeLists.txt)
+    message(FATAL_ERROR "GoogleTest: no target library found and no sources in ${AUV_GTEST_SOURCE_DIR} "
+                        "(Debian package googletest)")
+  endif()
+  set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+  set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
+  add_subdirectory(${AUV_GTEST_SOURCE_DIR} ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL SYSTEM)
+endif()
 include(GoogleTest)
 
 set(AUV_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)

@@ -57,6 +57,7 @@ void FirmwareLoop::iterate(std::uint64_t now_ns) {
   }
   const std::uint64_t done = clock_->nowNs();
   ++stats_.iterations;
+  heartbeat_pub_.store(static_cast<std::uint32_t>(stats_.iterations), std::memory_order_relaxed);
   stats_.worst_step_ns = std::max(stats_.worst_step_ns, done - now_ns);
   timing_.last_iteration_done_ns = done;
   timing_.worst_step_us =
@@ -94,7 +95,10 @@ void FirmwareLoop::run(const std::atomic<bool>& stop) {
       }
       const std::uint64_t latency = now > deadline ? now - deadline : 0U;
       stats_.worst_wake_latency_ns = std::max(stats_.worst_wake_latency_ns, latency);
-      ++stats_.wake_latency_us[std::min<std::uint64_t>(latency / kNsPerUs, LoopStats::kLatencyBins - 1U)];
+      // The bin index is at most kLatencyBins − 1, so it fits size_t on 32-bit targets too.
+      const auto bin = static_cast<std::size_t>(
+          std::min<std::uint64_t>(latency / kNsPerUs, std::uint64_t{LoopStats::kLatencyBins - 1U}));
+      ++stats_.wake_latency_us[bin];
       iterate(now);
       timer.advance(timing_.last_iteration_done_ns);
       stats_.overruns = timer.overruns();
