@@ -64,6 +64,9 @@ class FirmwareLoop {
   [[nodiscard]] std::uint32_t linkDownEvents() const { return link_down_pub_.load(std::memory_order_relaxed); }
   [[nodiscard]] std::uint8_t state() const { return state_pub_.load(std::memory_order_relaxed); }
   [[nodiscard]] bool finished() const { return finished_.load(std::memory_order_acquire); }
+  /// The loop's heartbeat: its iteration count (mod 2^32), published with a relaxed store per iteration (no
+  /// system call). The main thread pings the systemd watchdog only while it moves (docs/packaging.md).
+  [[nodiscard]] std::uint32_t heartbeat() const { return heartbeat_pub_.load(std::memory_order_relaxed); }
 
  private:
   void iterate(std::uint64_t now_ns);
@@ -80,6 +83,8 @@ class FirmwareLoop {
   std::atomic<std::uint32_t> link_down_pub_{0U};
   std::atomic<std::uint8_t> state_pub_{0U};
   std::atomic<bool> finished_{false};
+  std::atomic<std::uint32_t> heartbeat_pub_{0U};
+  static_assert(std::atomic<std::uint32_t>::is_always_lock_free);
 };
 
 }  // namespace auv::runtime
