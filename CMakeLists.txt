@@ -36,3 +36,8 @@ if(NOT AUV_CORE_ONLY)
     add_subdirectory(tests)
   endif()
 endif()
+# Bare-metal Cortex-M7 image (toolchain/cortex-m7.cmake, preset m7): startup, linker script, image, its tests.
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  enable_testing()
+  add_subdirectory(firmware/targets/m7)
+endif()

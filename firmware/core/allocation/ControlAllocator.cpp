@@ -32,7 +32,6 @@
 // towards 0 as fast as the rate window allows, kFaultNonFiniteInput.
 #include "core/allocation/ControlAllocator.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <algorithm>
@@ -220,14 +219,20 @@ void ControlAllocator::weightedPseudoInverse(ThrusterMask mask, PseudoInverse& p
       bs.col(i) = b_.col(i) * inv_sqrt_w_(i);
     }
   }
-  const Eigen::JacobiSVD<EffectivenessMatrix> svd(bs, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Vector6& sv = svd.singularValues();
+  // Square Jacobi SVD of [B W^{-1/2}; 0] (EffectivenessSvd in ThrusterEffectiveness.hpp): a 6×8 JacobiSVD's
+  // QR preconditioner links Eigen's blocked triangular product and its malloc/free fallback, which the
+  // bare-metal image forbids (docs/m7-image.md). For σ_i > 0, u_i = [B W^{-1/2}; 0] v_i / σ_i has zero last
+  // two rows, so the top kDof rows of U's first kDof columns are the 6×8 decomposition's U; P is unchanged
+  // in exact arithmetic (rounding: a few ulps).
+  const EffectivenessSvd svd(padToSquare(bs), Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const EffectivenessSvd::SingularValuesType& sv = svd.singularValues();  // 8 values, B's first
   pinv.setZero();
   int r = 0;
   if (sv(0) > 0.0) {
     for (int i = 0; i < kDof; ++i) {
       if (sv(i) > kEffectivenessRankTolerance * sv(0)) {
-        pinv.noalias() += (svd.matrixV().col(i) / sv(i)) * svd.matrixU().col(i).transpose();
+        pinv.noalias() +=
+            (svd.matrixV().col(i) / sv(i)) * svd.matrixU().col(i).head<kDof>().transpose();
         ++r;
       }
     }
@@ -247,14 +252,21 @@ void ControlAllocator::rebuild() {
     e(i, i) = bit(enabled_, i) ? 1.0 : 0.0;
   }
   const ThrusterVector sqrt_w = inv_sqrt_w_.cwiseInverse();
-  Matrix8 proj = e - sqrt_w.asDiagonal() * (pinv_ * b_) * inv_sqrt_w_.asDiagonal();
+  // P·B by coefficients (lazyProduct): 8×6·6×8 is above Eigen's coefficient-product threshold and would go
+  // through the blocked GEMM kernel, whose workspace has a malloc fallback (see weightedPseudoInverse).
+  Matrix8 proj = e - sqrt_w.asDiagonal() * pinv_.lazyProduct(b_) * inv_sqrt_w_.asDiagonal();
   const Matrix8 sym = 0.5 * (proj + proj.transpose());
-  const Eigen::SelfAdjointEigenSolver<Matrix8> eig(sym);
+  // Eigenvectors of the symmetric projector by the square Jacobi SVD (EffectivenessSvd), not
+  // SelfAdjointEigenSolver: its Householder tridiagonalisation runs Eigen's general GEMV/symmetric-product
+  // kernels on dynamic-size blocks, which link the same malloc fallback. For a symmetric positive
+  // semi-definite matrix the singular values are the eigenvalues (here 0 or 1) and V's columns its
+  // eigenvectors; any orthonormal basis of the eigenvalue-1 space serves the LP (‖z‖ is basis-invariant).
+  const EffectivenessSvd eig(sym, Eigen::ComputeFullV);
   null_basis_.setZero();
   nullity_ = 0;
-  for (int i = kMaxThrusters - 1; i >= 0 && nullity_ < kMaxNullity; --i) {  // eigenvalues ascending
-    if (eig.eigenvalues()(i) > 0.5) {
-      null_basis_.col(nullity_) = inv_sqrt_w_.asDiagonal() * eig.eigenvectors().col(i);
+  for (int i = 0; i < kMaxThrusters && nullity_ < kMaxNullity; ++i) {  // singular values descending
+    if (eig.singularValues()(i) > 0.5) {
+      null_basis_.col(nullity_) = inv_sqrt_w_.asDiagonal() * eig.matrixV().col(i);
       ++nullity_;
     }
   }

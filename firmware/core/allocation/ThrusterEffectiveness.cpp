@@ -37,10 +37,11 @@ int effectivenessRank(const EffectivenessMatrix& b, ThrusterMask mask) {
       masked.col(i) = b.col(i);
     }
   }
-  // Fixed-size JacobiSVD: all storage is inside the object (verified by EffectivenessTest under
-  // EIGEN_RUNTIME_NO_MALLOC). Singular values only.
-  const Eigen::JacobiSVD<EffectivenessMatrix> svd(masked);
-  const Vector6 sv = svd.singularValues();
+  // Fixed-size square Jacobi SVD of [B; 0] (EffectivenessSvd, ThrusterEffectiveness.hpp: no QR
+  // preconditioner, so no blocked product and no heap fallback linked in). Singular values only; the first
+  // kDof are B's.
+  const EffectivenessSvd svd(padToSquare(masked));
+  const EffectivenessSvd::SingularValuesType& sv = svd.singularValues();  // 8 values, B's first
   const Scalar largest = sv(0);
   if (!(largest > 0.0)) {
     return 0;

@@ -3,6 +3,7 @@
 // of thrusters. Kept apart from the solver (ControlAllocator) like PX4's ActuatorEffectiveness.
 #pragma once
 
+#include <Eigen/SVD>
 #include <cstdint>
 
 #include "core/Types.hpp"
@@ -21,8 +22,29 @@ using ThrusterMask = std::uint32_t;
 /// in the thrust curve (B maps thrust along `direction`). O(kMaxThrusters).
 [[nodiscard]] EffectivenessMatrix buildEffectiveness(const ThrusterLayout& layout);
 
-/// Rank of B restricted to the columns in `mask`, by a fixed-size JacobiSVD (no heap) with relative
-/// singular-value threshold kEffectivenessRankTolerance. O(1) (fixed 6×8 decomposition).
+/// Every SVD of B in the core (rank here, pseudo-inverse in ControlAllocator) decomposes B zero-padded to
+/// a square 8×8 ([B; 0], two zero rows) with Eigen::NoQRPreconditioner: pure two-sided Jacobi rotations on
+/// fixed-size storage. Why not JacobiSVD<6×8> directly: a non-square JacobiSVD first runs a QR
+/// preconditioner whose block-Householder update reaches Eigen's level-3 product kernel
+/// (product_triangular_matrix_matrix), and that kernel's blocking workspace falls back to malloc/free when
+/// the block does not fit its stack limit — a heap reference in the core that the bare-metal image's link
+/// fence rejects (docs/m7-image.md). The host never took that branch at run time (NoHeapTest), but the
+/// reference was linked in. The padded matrix has the same non-zero singular values and, for them, the same
+/// singular vectors (U's first six rows, V); the two extra singular values are exactly 0 and sort last.
+/// Rounding differs from the 6×8 decomposition by a few ulps (different rotation sequence).
+using SquareEffectivenessMatrix = Eigen::Matrix<Scalar, kMaxThrusters, kMaxThrusters>;
+using EffectivenessSvd = Eigen::JacobiSVD<SquareEffectivenessMatrix, Eigen::NoQRPreconditioner>;
+static_assert(kMaxThrusters >= kDof, "B is padded with rows to a square kMaxThrusters × kMaxThrusters");
+
+/// [B; 0]: B (6×8) on top of kMaxThrusters − kDof zero rows. O(1).
+[[nodiscard]] inline SquareEffectivenessMatrix padToSquare(const EffectivenessMatrix& b) {
+  SquareEffectivenessMatrix s = SquareEffectivenessMatrix::Zero();
+  s.topRows<kDof>() = b;
+  return s;
+}
+
+/// Rank of B restricted to the columns in `mask`, by the fixed-size square Jacobi SVD above (no heap) with
+/// relative singular-value threshold kEffectivenessRankTolerance. O(1) (fixed 8×8 decomposition).
 [[nodiscard]] int effectivenessRank(const EffectivenessMatrix& b, ThrusterMask mask);
 
 /// Singular values below this fraction of the largest one count as zero [-].
