@@ -2,12 +2,16 @@
 // real-time loop thread and runs the controller node at 1 kHz (free-running) or once per navigation frame
 // (lock-step) until SIGINT/SIGTERM or --duration-s; then sends Standby zeros and reports.
 // Exit status: 0 clean stop; 1 bad configuration (nothing started, no CAN traffic); 2 start-up failure.
+// Under systemd (Type=notify, packaging/systemd/auv-nn-firmware.service, docs/packaging.md) the main thread
+// sends READY=1 once the loop thread runs, WATCHDOG=1 only while the loop's heartbeat advances, STOPPING=1
+// when the loop ends; without $NOTIFY_SOCKET nothing is sent.
 #include <CLI/CLI.hpp>
 
 #include <atomic>
 #include <chrono>
 #include <thread>
 #include <csignal>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -18,6 +22,7 @@
 #include "config/FirmwareConfig.hpp"
 #include "hal/linux/MonotonicClock.hpp"
 #include "hal/linux/RealtimeSetup.hpp"
+#include "hal/linux/SdNotify.hpp"
 #include "hal/linux/SocketCanPort.hpp"
 #include "protocol/EStopArmCodec.hpp"
 #include "protocol/EscFeedbackCodec.hpp"
@@ -66,6 +71,7 @@ int main(int argc, char** argv) {
   std::string summary_path;
   double duration_s = 0.0;
   bool no_rt = false;
+  bool check_config = false;
   app.add_option("-c,--config", config_path, "firmware TOML (config/firmware/*.toml)")->required();
   app.add_option("-i,--interface", interface, "CAN interface (overrides [can] interface)");
   app.add_option("--timing", timing_name, "loop timing (overrides [loop] timing)")
@@ -74,6 +80,8 @@ int main(int argc, char** argv) {
   app.add_option("--summary", summary_path, "write the key=value run summary here on exit");
   app.add_option("--duration-s", duration_s, "stop after this wall-clock time [s]")->check(CLI::PositiveNumber);
   app.add_flag("--no-rt", no_rt, "do not ask for mlockall, SCHED_FIFO or CPU affinity");
+  app.add_flag("--check-config", check_config,
+               "load and validate the configuration, then exit (0 valid, 1 rejected); opens nothing");
   CLI11_PARSE(app, argc, argv);
 
   // 1. Configuration: every error, then nothing starts.
@@ -99,6 +107,12 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << fw.thrusters_file << ": thruster: layout rejected by the allocator (rank < 6)\n"
               << "auv_fw: configuration rejected, nothing was started\n";
     return 1;
+  }
+  if (check_config) {
+    std::cerr << "auv_fw: configuration ok: " << config_path << " (" << fw.name << ", controller "
+              << fw.controller_file << ", thrusters " << fw.thrusters_file << ", trajectory " << fw.trajectory_file
+              << ")\n";
+    return 0;
   }
 
   // 2. CAN port: our three receive IDs only (the kernel filters everything else).
@@ -197,6 +211,18 @@ int main(int argc, char** argv) {
   std::cerr << "auv_fw: " << fw.name << " on " << fw.can_interface << ", "
             << (lock_step ? "lock-step" : "free-running 1 kHz") << "\n";
 
+  // Start-up is over (config loaded, port open or retrying, loop thread running): tell systemd.
+  const lb::SdNotify notify = lb::SdNotify::fromEnvironment();
+  if (const int err = notify.send("READY=1"); err != 0) {
+    std::cerr << "warning: sd_notify READY=1: " << std::strerror(err) << "\n";
+  }
+  lb::HeartbeatWatchdog watchdog(lb::watchdogUsecFromEnvironment(), clock->nowNs(), loop.heartbeat());
+  if (watchdog.enabled()) {
+    std::cerr << "auv_fw: systemd watchdog: checking the loop heartbeat every "
+              << watchdog.intervalNs() / 1'000'000U << " ms\n";
+  }
+  std::uint64_t reported_misses = 0U;
+
   // The main thread is the loop's non-real-time observer: it reports link and state changes (the loop itself
   // never logs) until the loop returns.
   bool link_up = loop.linkUp();
@@ -212,9 +238,21 @@ int main(int argc, char** argv) {
     }
     if (loop.state() != state) {
       state = loop.state();
-      std::cerr << "auv_fw: state " << auv::runtime::stateName(static_cast<auv::app::SupervisorState>(state)) << "\n";
+      const char* name = auv::runtime::stateName(static_cast<auv::app::SupervisorState>(state));
+      std::cerr << "auv_fw: state " << name << "\n";
+      static_cast<void>(notify.send(std::string("STATUS=") + name));
+    }
+    // WATCHDOG=1 only while the loop iterates: a stalled loop thread stops the pings and systemd restarts
+    // the service (it comes up disarmed).
+    if (watchdog.ping(clock->nowNs(), loop.heartbeat())) {
+      static_cast<void>(notify.send("WATCHDOG=1"));
+    } else if (watchdog.misses() != reported_misses) {
+      reported_misses = watchdog.misses();
+      std::cerr << "auv_fw: loop heartbeat did not advance for " << watchdog.intervalNs() / 1'000'000U
+                << " ms: no watchdog ping\n";
     }
   }
+  static_cast<void>(notify.send("STOPPING=1"));
   static_cast<void>(lb::RealtimeSetup::joinThread(started.thread));
   const bool telemetry_ok = writer ? writer->finish() : true;
 
