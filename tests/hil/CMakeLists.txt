@@ -72,3 +72,22 @@ if(TARGET auv_fw AND TARGET auv_sim AND TARGET auv_offline)
     set_tests_properties(hil.${group} PROPERTIES LABELS hil TIMEOUT 600 RESOURCE_LOCK auv_hil_uml)
   endforeach()
 endif()
+
+# Group h: the cross-built aarch64 auv_fw (the binary the arm64 package ships) under qemu-aarch64 inside the
+# CAN part, lock-step against this build's auv_sim, compared byte for byte with this build's auv_offline
+# (docs/vehicle-computer.md). It needs the `aarch64` preset built first (make test does that); a missing
+# binary is a failure with that instruction, never a skip. Host builds only.
+if(NOT CMAKE_CROSSCOMPILING AND TARGET auv_sim AND TARGET auv_offline)
+  set(AUV_AARCH64_FW ${PROJECT_SOURCE_DIR}/build/aarch64/firmware/runtime/auv_fw
+      CACHE FILEPATH "The cross-built aarch64 auv_fw that hil.aarch64 runs under qemu-aarch64")
+  find_program(AUV_QEMU_AARCH64 NAMES qemu-aarch64 qemu-aarch64-static)
+  if(NOT AUV_QEMU_AARCH64)
+    set(AUV_QEMU_AARCH64 qemu-aarch64)  # the test then fails saying it cannot start it
+  endif()
+  add_test(NAME hil.aarch64
+    COMMAND ${AUV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/hil_aarch64.py
+            --fw ${AUV_AARCH64_FW} "--fw-emulator=${AUV_QEMU_AARCH64} -L /usr/aarch64-linux-gnu"
+            --sim $<TARGET_FILE:auv_sim> --offline $<TARGET_FILE:auv_offline>
+            --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/work/aarch64)
+  set_tests_properties(hil.aarch64 PROPERTIES LABELS "hil;cross" TIMEOUT 600 RESOURCE_LOCK auv_hil_uml)
+endif()

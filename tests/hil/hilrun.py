@@ -16,6 +16,7 @@ import argparse
 import atexit
 import json
 import os
+import shlex
 import signal
 import socket
 import struct
@@ -328,6 +329,8 @@ class Ctx:
         self.source = os.path.abspath(args.source)
         self.work = os.path.abspath(args.work)
         self.fw = args.fw
+        # A cross-built auv_fw runs under qemu-user: e.g. --fw-emulator "qemu-aarch64 -L /usr/aarch64-linux-gnu".
+        self.fw_prefix = shlex.split(args.fw_emulator)
         self.sim = args.sim
         self.offline = args.offline
         self.shim = args.shim
@@ -373,7 +376,7 @@ class Ctx:
 
     # Common process starts -------------------------------------------------------------------------------
     def start_fw(self, procs, name="fw", timing="lock_step", extra=(), env=None):
-        argv = [self.fw, "-c", self.fw_config, "-i", self.ifname, "--timing", timing, "--no-rt",
+        argv = [*self.fw_prefix, self.fw, "-c", self.fw_config, "-i", self.ifname, "--timing", timing, "--no-rt",
                 "--telemetry", self.path(name + ".csv"), "--summary", self.path(name + ".summary"), *extra]
         return procs.start(name, argv, env=env)
 
@@ -431,6 +434,7 @@ def main(host_fn, guest_fn, needs=("fw", "sim")):
     ap = argparse.ArgumentParser()
     ap.add_argument("--phase", default="host", choices=["host", "guest"])
     ap.add_argument("--fw", default="")
+    ap.add_argument("--fw-emulator", default="", help="command line that runs --fw (qemu-user for a cross build)")
     ap.add_argument("--sim", default="")
     ap.add_argument("--offline", default="")
     ap.add_argument("--shim", default="")
