@@ -13,7 +13,7 @@ DEB_PACKAGES := cmake ninja-build g++ make pkg-config \
   python3 python3-matplotlib python3-numpy \
   can-utils iproute2 kmod user-mode-linux rt-tests
 
-.PHONY: deps configure build test demo bench clean
+.PHONY: deps configure build test demo bench clean deb deb-check
 
 deps:
 	@missing=""; for p in $(DEB_PACKAGES); do \
@@ -39,6 +39,21 @@ demo: build
 
 bench: build
 	./tests/bench/run.sh $(BUILD_DIR)
+
+# The Debian packages (docs/packaging.md): amd64 from the release preset, arm64 from the aarch64 preset
+# (cross build), both left in build/deb/. deb-check runs tests/package/check_deb.py on both.
+deb: deps
+	cmake --preset release >/dev/null && cmake --build --preset release -j $(JOBS)
+	cmake --preset aarch64 >/dev/null && cmake --build --preset aarch64 -j $(JOBS)
+	rm -rf build/deb && mkdir -p build/deb
+	for p in release aarch64; do \
+	  cpack --config build/$$p/CPackConfig.cmake -B build/deb/stage-$$p >/dev/null && \
+	  mv build/deb/stage-$$p/*.deb build/deb/ && rm -rf build/deb/stage-$$p || exit 1; \
+	done
+	@ls -l build/deb/*.deb
+
+deb-check: deb
+	/usr/bin/python3 tests/package/check_deb.py --dir build/deb --require-arch amd64 --require-arch arm64
 
 clean:
 	rm -rf build
