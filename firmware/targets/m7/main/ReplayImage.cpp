@@ -308,6 +308,9 @@ extern "C" int m7Main() {
   line << "instructions per control-core step: mean " << law_mean << ", max "
        << instructions(lt.law_max, insn_per_kilotick) << " (" << static_cast<std::uint64_t>(lt.law_steps) << " steps)";
   line.print();
+  line << "instructions per law reset on arming (ControlCore::init): max " << instructions(lt.reset_max, insn_per_kilotick)
+       << " (" << static_cast<std::uint64_t>(lt.resets) << " resets)";
+  line.print();
   line << "instructions per node iteration (decode+supervisor+core+encode): mean " << node_mean << ", max "
        << node_max << " (budget " << kInstructionBudget << ")";
   line.print();

@@ -49,6 +49,17 @@ const core::CoreOutput& ReplayCoreLaw::step(const core::Measurement& measurement
   return out;
 }
 
+bool ReplayCoreLaw::reset(const core::Vector6& eta) {
+  const std::uint32_t start = counter_ != nullptr ? counter_() : 0U;
+  const bool ok = core_.init(params_, eta);
+  core_.setDisabledThrusters(faulted_);
+  if (counter_ != nullptr) {
+    std::uint64_t unused_total = 0U;
+    account(elapsed(counter_, start), timing_.resets, unused_total, timing_.reset_max);
+  }
+  return ok;
+}
+
 bool ReplayPort::push(const hal::CanFrame& frame) {
   if (rx_count_ >= kRxCapacity) {
     ++dropped_;

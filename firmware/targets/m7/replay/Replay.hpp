@@ -51,6 +51,8 @@ struct ReplayTiming {
   std::uint32_t law_steps = 0U;      //!< core steps measured
   std::uint64_t law_total = 0U;      //!< Σ per core step (ControlCore::step through the law)
   std::uint32_t law_max = 0U;        //!< worst core step
+  std::uint32_t resets = 0U;         //!< law resets measured (ControlCore::init on arming)
+  std::uint32_t reset_max = 0U;      //!< worst reset
   std::uint32_t node_ticks = 0U;     //!< node iterations measured (armed ones)
   std::uint64_t node_total = 0U;     //!< Σ per ControllerNode::tick (drain, supervisor, law, encode, send)
   std::uint32_t node_max = 0U;       //!< worst node iteration
@@ -63,7 +65,7 @@ struct ReplayTiming {
 /// of to the global operator delete, which the image's link fence forbids; objects of this class are never
 /// allocated (operator new is deleted) and never deleted, so the body is unreachable and traps.
 /// Behaviour is app::CoreControlLaw's (tests/m7/M7ReplayTest.cpp runs both and requires equal tables);
-/// step() additionally times ControlCore::step with the optional counter.
+/// step() and reset() additionally time ControlCore::step and ControlCore::init with the optional counter.
 class ReplayCoreLaw final : public app::ControlLaw {
  public:
   explicit ReplayCoreLaw(CycleCounter counter) : counter_(counter) {}
@@ -71,11 +73,7 @@ class ReplayCoreLaw final : public app::ControlLaw {
     params_ = params;
     return core_.init(params_, initial_eta);
   }
-  [[nodiscard]] bool reset(const core::Vector6& eta) override {
-    const bool ok = core_.init(params_, eta);
-    core_.setDisabledThrusters(faulted_);
-    return ok;
-  }
+  [[nodiscard]] bool reset(const core::Vector6& eta) override;
   void setFaultedThrusters(std::uint8_t mask) override {
     faulted_ = mask;
     core_.setDisabledThrusters(faulted_);
