@@ -60,7 +60,8 @@ if(TARGET auv_fw AND TARGET auv_sim AND TARGET auv_offline)
     badinput   # d: cangen flood, bad CRC / DLC / counter / out-of-range frames while tracking
     faults     # e: simulator killed, link down/up, e-stop and re-arm
     txqueue    # f: full TX queue (txqueuelen 1 + tbf qdisc) never blocks the loop
-    noheap)    # g: no heap allocation in the loop thread of the real auv_fw (LD_PRELOAD counter)
+    noheap     # g: no heap allocation in the loop thread of the real auv_fw (LD_PRELOAD counter)
+    restart)   # a SIGKILLed auv_fw restarted under a standing Arm stays disarmed; sd_notify (docs/packaging.md)
   foreach(group IN LISTS AUV_HIL_GROUPS)
     add_test(NAME hil.${group}
       COMMAND ${AUV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/hil_${group}.py
