@@ -3,8 +3,8 @@
 #   auv_m7_replay   startup (vector table, FPU, .data/.bss, __libc_init_array) + m7.ld + the OS-free libraries
 #                   (auv_core, auv_protocol, auv_app) + the replay; runs under qemu-system-arm -M mps2-an500.
 # Tests (ctest --preset m7):
-#   m7_replay_qemu   the image under QEMU with -icount shift=0: rows vs the host's committed table,
-#                    instructions per step, stack; the image's exit status is the result
+#   m7_replay_qemu   the image under QEMU with -icount shift=0 (run_qemu.cmake): rows vs the host's committed
+#                    table, instructions per step, stack; passes on exit status 0 and "PASS: " in the output
 #   m7_no_heap_nm    no heap / exception / abort / assert / static-destructor symbol in the linked ELF
 #   m7_image_size    arm-none-eabi-size within the budget (256 KiB flash, 128 KiB RAM)
 if(NOT CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT CMAKE_BUILD_TYPE STREQUAL "MinSizeRel")
@@ -64,10 +64,9 @@ if(NOT AUV_QEMU_SYSTEM_ARM)
   message(FATAL_ERROR "firmware/targets/m7: qemu-system-arm not found (Debian package qemu-system-arm)")
 endif()
 add_test(NAME m7_replay_qemu
-  COMMAND ${AUV_QEMU_SYSTEM_ARM} -M mps2-an500 -nographic -monitor none -serial none
-          -semihosting-config enable=on,target=native -icount shift=0 -kernel $<TARGET_FILE:auv_m7_replay>)
-set_tests_properties(m7_replay_qemu PROPERTIES TIMEOUT 300 LABELS m7
-  PASS_REGULAR_EXPRESSION "PASS: " FAIL_REGULAR_EXPRESSION "FAIL")
+  COMMAND ${CMAKE_COMMAND} -DQEMU=${AUV_QEMU_SYSTEM_ARM} -DELF=$<TARGET_FILE:auv_m7_replay>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_qemu.cmake)
+set_tests_properties(m7_replay_qemu PROPERTIES TIMEOUT 300 LABELS m7)
 
 add_test(NAME m7_no_heap_nm
   COMMAND ${CMAKE_COMMAND} -DNM=${AUV_ARM_NONE_EABI_NM} -DELF=$<TARGET_FILE:auv_m7_replay>
