@@ -4,12 +4,14 @@
 //  - ReplayParams.hpp is what the TOML loader gives for config/firmware/npsauv_paper.toml today;
 //  - the host, running the committed parameters, still produces the committed table byte for byte;
 //  - the compiled-in parameters and the loaded ones give the same run (no field missed by the generator);
-//  - the image's law (ReplayCoreLaw) behaves exactly as the firmware's app::CoreControlLaw.
+//  - the image's law (ReplayCoreLaw) behaves exactly as the firmware's app::CoreControlLaw (arming reset and
+//    the ESC-fault reallocation included).
 // Regenerate both files: build/<dir>/tests/m7/auv_m7_replay_gen <source dir> (docs/m7-image.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <string>
 
 #include "app/ControlLaw.hpp"
@@ -30,10 +32,13 @@ config::FirmwareConfig loadReplayFirmware() {
 }
 
 /// The replay with the compiled-in parameters and the image's law.
+/// A fresh law for every run (a law keeps its faulted-thruster mask across init, as app::CoreControlLaw does).
+/// Static storage: ~50 KB of core state.
 ReplayResult runCompiledIn(ReplayTable& table) {
-  static ReplayCoreLaw law(nullptr);  // static: ~40 KB of core state
-  EXPECT_TRUE(law.init(replayCoreParams(), replayInitialEta()));
-  return runReplay(law, replayCoreParams().thrusters, replayNodeConfig(), table);
+  static std::optional<ReplayCoreLaw> law;
+  law.emplace(nullptr);
+  EXPECT_TRUE(law->init(replayCoreParams(), replayInitialEta()));
+  return runReplay(*law, replayCoreParams().thrusters, replayNodeConfig(), table);
 }
 
 TEST(M7ReplayTest, ParamsHeaderIsWhatTheLoaderGivesNow) {
@@ -71,6 +76,12 @@ TEST(M7ReplayTest, TheRunArmsAndTheControllerWorks) {
   EXPECT_GT(command_sum, 1e-3);                   // the thrusters are driven
   EXPECT_GT(std::abs(last.eta[0]), 1e-6);         // and the plant moved [m]
   EXPECT_GT(last.w_norm, table[10].w_norm);       // the output layer adapted
+  // T1 failed at kReplayEscFaultStep and the EscFeedback said so: it is out of the allocation, the others
+  // carry the wrench.
+  EXPECT_EQ(last.command[0], 0.0);
+  EXPECT_EQ(last.wire[0], 0);
+  const ReplayRow& before = table[kReplayEscFaultStep / kReplayRecordEvery - 2U];
+  EXPECT_NE(before.command[0], 0.0);
 }
 
 TEST(M7ReplayTest, CompiledInParametersGiveTheSameRunAsTheLoadedOnes) {
@@ -78,9 +89,10 @@ TEST(M7ReplayTest, CompiledInParametersGiveTheSameRunAsTheLoadedOnes) {
   static ReplayTable from_header{};
   static ReplayTable from_toml{};
   ASSERT_TRUE(runCompiledIn(from_header).ok);
-  static ReplayCoreLaw law(nullptr);
-  ASSERT_TRUE(law.init(fw.core, fw.initial_eta));
-  ASSERT_TRUE(runReplay(law, fw.core.thrusters, fw.nodeConfig(config::LoopTiming::kLockStep), from_toml).ok);
+  static std::optional<ReplayCoreLaw> law;
+  law.emplace(nullptr);
+  ASSERT_TRUE(law->init(fw.core, fw.initial_eta));
+  ASSERT_TRUE(runReplay(*law, fw.core.thrusters, fw.nodeConfig(config::LoopTiming::kLockStep), from_toml).ok);
   EXPECT_EQ(tableText(from_toml), tableText(from_header));
 }
 
@@ -88,9 +100,10 @@ TEST(M7ReplayTest, ReplayLawBehavesAsTheFirmwaresCoreControlLaw) {
   static ReplayTable with_replay_law{};
   static ReplayTable with_core_law{};
   ASSERT_TRUE(runCompiledIn(with_replay_law).ok);
-  static app::CoreControlLaw law;
-  ASSERT_TRUE(law.init(replayCoreParams(), replayInitialEta()));
-  ASSERT_TRUE(runReplay(law, replayCoreParams().thrusters, replayNodeConfig(), with_core_law).ok);
+  static std::optional<app::CoreControlLaw> law;
+  law.emplace();
+  ASSERT_TRUE(law->init(replayCoreParams(), replayInitialEta()));
+  ASSERT_TRUE(runReplay(*law, replayCoreParams().thrusters, replayNodeConfig(), with_core_law).ok);
   EXPECT_EQ(tableText(with_core_law), tableText(with_replay_law));
 }
 

@@ -6,6 +6,7 @@
 #include "core/allocation/ThrusterEffectiveness.hpp"
 #include "protocol/AliveCounter.hpp"
 #include "protocol/EStopArmCodec.hpp"
+#include "protocol/EscFeedbackCodec.hpp"
 #include "protocol/NavStateCodec.hpp"
 #include "protocol/ThrusterCmdCodec.hpp"
 
@@ -124,6 +125,8 @@ ReplayResult runReplay(app::ControlLaw& law, const core::ThrusterLayout& layout,
   const core::EffectivenessMatrix b = core::buildEffectiveness(layout);
   protocol::AliveCounter nav_counter;
   protocol::AliveCounter op_counter;
+  protocol::AliveCounter esc_counter;
+  core::ThrusterVector thrust = core::ThrusterVector::Zero();  // what the thrusters produce [N]
   const double dt_s = static_cast<double>(kReplayPeriodNs) * 1e-9;  // [s]
   bool every_step_answered = true;
   app::LoopTiming timing;
@@ -148,6 +151,16 @@ ReplayResult runReplay(app::ControlLaw& law, const core::ThrusterLayout& layout,
         static_cast<void>(port.push(frame));
       }
     }
+    const bool esc_failed = tick >= kReplayEscFaultStep;
+    if (tick % kReplayEscEvery == 0U) {
+      protocol::EscFeedbackMsg esc;
+      esc.thrust_N = thrust;
+      esc.fault_mask = esc_failed ? kReplayEscFaultMask : std::uint8_t{0U};
+      if (protocol::EscFeedbackCodec::encode(esc, esc_counter.next(), frame) == protocol::EncodeStatus::kOk) {
+        frame.timestamp_ns = now_ns;
+        static_cast<void>(port.push(frame));
+      }
+    }
 
     const std::uint32_t start = node_counter != nullptr ? node_counter() : 0U;
     const app::NodeTelemetry& tel = node.tick(now_ns, timing);
@@ -167,10 +180,11 @@ ReplayResult runReplay(app::ControlLaw& law, const core::ThrusterLayout& layout,
     const bool got = port.takeCommand(cmd_frame) &&
                      protocol::ThrusterCmdCodec::decode(cmd_frame, cmd) == protocol::DecodeStatus::kOk;
     every_step_answered = every_step_answered && got && cmd.nav_tick == tick;
+    thrust.setZero();
     if (got && cmd.readiness == protocol::ThrusterReadiness::kEngaged) {
-      core::ThrusterVector thrust = core::ThrusterVector::Zero();
       for (int i = 0; i < layout.count; ++i) {
-        thrust(i) = core::commandToThrust(layout.thrusters[static_cast<std::size_t>(i)], cmd.command(i));
+        const bool dead = esc_failed && ((kReplayEscFaultMask >> static_cast<unsigned>(i)) & 1U) != 0U;
+        thrust(i) = dead ? 0.0 : core::commandToThrust(layout.thrusters[static_cast<std::size_t>(i)], cmd.command(i));
       }
       tau = b * thrust;
     }

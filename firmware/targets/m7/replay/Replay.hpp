@@ -2,7 +2,8 @@
 // host (tests/m7/M7ReplayTest.cpp) and for the bare-metal Cortex-M7 image (firmware/targets/m7/main), so the
 // two can be compared row by row (docs/m7-image.md):
 //
-//   per 1 ms step k:  FixedPlant → NavState{tick k} (+ EStopArm Disarm at k = 0, Arm at k = kArmStep)
+//   per 1 ms step k:  FixedPlant → NavState{tick k} (+ EStopArm Disarm at k = 0, Arm at k = kArmStep;
+//                     EscFeedback every 10 ms, reporting thruster T1 failed from kReplayEscFaultStep on)
 //                     → ReplayPort (in-memory CAN port) → app::ControllerNode::tick (lock-step)
 //                     → ThrusterCmd frame → decode → core::commandToThrust → B·thrust → FixedPlant.
 //
@@ -28,6 +29,12 @@ inline constexpr int kReplayRecordEvery = 10;   //!< one table row per 10 steps 
 inline constexpr int kReplayRows = kReplaySteps / kReplayRecordEvery;
 inline constexpr std::uint32_t kReplayArmStep = 50U;  //!< Arm at 50 ms, as auv_sim's operator (README)
 inline constexpr std::uint64_t kReplayPeriodNs = 1'000'000U;  //!< 1 kHz (controller dt_s = 0.001 s)
+/// Thruster T1 (slot 0) fails at 1.0 s, as in config/scenarios/npsauv_paper_esc_fault.toml: from then on it
+/// gives no thrust and the EscFeedback (every 10 ms, config/can/README.md) reports it, so the allocator
+/// rebuilds its pseudo-inverse at run time (the SVD path) on both host and target.
+inline constexpr std::uint32_t kReplayEscFaultStep = 1000U;
+inline constexpr std::uint8_t kReplayEscFaultMask = 0x01U;
+inline constexpr std::uint32_t kReplayEscEvery = 10U;  //!< EscFeedback period [steps]
 
 /// One recorded row: what the node sent and where the plant was, after step `step`.
 struct ReplayRow {
