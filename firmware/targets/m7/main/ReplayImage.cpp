@@ -42,7 +42,7 @@ static_assert(sizeof(kExpected) / sizeof(kExpected[0]) == static_cast<std::size_
 // different order than the M7's scalar loops) and newlib's libm against glibc's (exp in the NN's sigmoid,
 // sin/cos in J(η)). The first armed step already differs in the last bits, and the closed loop (plant →
 // NN adaptation → commands) carries that along. Measured over this 2 s run (docs/m7-image.md): |Δ command|
-// ≤ 4.5e-11, relative |Δ‖Ŵ‖|, |Δ‖V̂‖| ≤ 4.3e-11, |Δ η| ≤ 2.8e-17 m, every ThrusterCmd field equal. The bounds
+// ≤ 5.5e-11, relative |Δ‖Ŵ‖|, |Δ‖V̂‖| ≤ 4.3e-11, |Δ η| ≤ 6.9e-18 m, every ThrusterCmd field equal. The bounds
 // sit two orders of magnitude above that and far below anything the wire (1/32767) or a thruster can show.
 constexpr double kTolCommand = 1e-8;       //!< |Δ command| [-] (command ∈ [−1, 1])
 constexpr int kTolWireLsb = 1;             //!< |Δ ThrusterCmd field| [1/32767]: one rounding-edge flip at most
