@@ -39,9 +39,10 @@ static_assert(sizeof(kExpected) / sizeof(kExpected[0]) == static_cast<std::size_
 // ---- tolerances (docs/m7-image.md, "Bit identity") -------------------------------------------------------
 // Both builds compile with -ffp-contract=off (top-level CMakeLists.txt: no vfma.f64 contraction), so + − × ÷ √
 // round identically; what differs is Eigen's SSE2 vectorisation on x86-64 (products and norms summed in a
-// different order than the M7's scalar loops) and newlib's libm against glibc's (exp in the NN's sigmoid,
-// sin/cos in J(η)). The first armed step already differs in the last bits, and the closed loop (plant →
-// NN adaptation → commands) carries that along. Measured over this 2 s run (docs/m7-image.md): |Δ command|
+// different order than the M7's scalar loops): a host build with -DEIGEN_DONT_VECTORIZE matches this image
+// bit for bit (docs/m7-image.md); newlib's libm could differ from glibc's too, but did not in this run. The
+// first armed step already differs in the last bits, and the closed loop (plant → NN adaptation →
+// commands) carries that along. Measured over this 2 s run (docs/m7-image.md): |Δ command|
 // ≤ 5.5e-11, relative |Δ‖Ŵ‖|, |Δ‖V̂‖| ≤ 4.3e-11, |Δ η| ≤ 6.9e-18 m, every ThrusterCmd field equal. The bounds
 // sit two orders of magnitude above that and far below anything the wire (1/32767) or a thruster can show.
 constexpr double kTolCommand = 1e-8;       //!< |Δ command| [-] (command ∈ [−1, 1])
