@@ -308,8 +308,10 @@ def check_install_locked(t, deb, arch):
         why = "not root"
     elif arch != host:
         why = f"{arch} package on a {host} host"
-    elif installed.strip() or user_exists() or os.path.exists("/usr/bin/auv_fw") or os.path.exists(f"/etc/{PKG}"):
-        why = f"{PKG}, its user, /usr/bin/auv_fw or /etc/{PKG} already present (not a throw-away machine)"
+    elif "not-installed" not in installed and installed.strip() or user_exists() or os.path.exists("/usr/bin/auv_fw") or os.path.exists(f"/etc/{PKG}") \
+            or os.path.exists(f"/var/lib/{PKG}"):
+        why = (f"{PKG}, its user, /usr/bin/auv_fw, /etc/{PKG} or /var/lib/{PKG} already present "
+               f"(not a throw-away machine)")
     if why:
         t.note(f"install: skipped ({why})")
         return
@@ -332,6 +334,11 @@ def check_install_locked(t, deb, arch):
         t.expect(not auv_fw_processes(), f"install: no /usr/bin/auv_fw process runs, found {auv_fw_processes()}")
         r = run(["/usr/bin/auv_fw", "--check-config", "-c", conf])
         t.expect(r.returncode == 0, f"install: installed auv_fw loads {conf}: exit {r.returncode} {r.stderr.strip()}")
+        r = dpkg(["-i", deb])  # a reinstall (the upgrade path): the user exists already, the postinst copes
+        pw2 = run(["getent", "passwd", PKG]).stdout.strip().split(":")
+        t.expect(r.returncode == 0 and pw2 == pw, f"install: a second dpkg -i exits 0 and keeps the user, exit "
+                                                  f"{r.returncode}, {pw2} vs {pw}: {r.stderr[-1000:]}")
+        t.expect(not auv_fw_processes(), "install: the reinstall starts nothing either")
         with open(conf, "a", encoding="utf-8") as f:
             f.write("# edited on this vehicle (tests/package/check_deb.py)\n")
         r = dpkg(["-r", PKG])
@@ -341,6 +348,10 @@ def check_install_locked(t, deb, arch):
         t.expect(kept, f"remove: the edited conffile {conf} is kept")
         status = run(["dpkg-query", "-W", "-f=${Status}", PKG]).stdout
         t.expect(status.endswith("config-files"), f"remove: status config-files, got {status}")
+        # What a service run leaves (StateDirectory=): purge must take it away.
+        os.makedirs(f"/var/lib/{PKG}", exist_ok=True)
+        with open(f"/var/lib/{PKG}/last_run.txt", "w", encoding="utf-8") as f:
+            f.write("state=disarmed\n")
         r = dpkg(["--purge", PKG])
         t.expect(r.returncode == 0, f"purge: dpkg --purge exits 0: {r.stderr[-2000:]}")
         t.expect(not os.path.exists(f"/etc/{PKG}"), f"purge: /etc/{PKG} removed")
@@ -350,10 +361,13 @@ def check_install_locked(t, deb, arch):
         t.expect(not os.path.lexists(f"/etc/systemd/system/{PKG}.service"), "purge: no mask left")
         t.expect(user_exists(), f"purge: the system user {PKG} is left (Debian Policy 9.2.1)")
         t.note(f"install: dpkg -i (user {pw[0]} uid {pw[2]}, {wants} -> {UNIT}, not started, config loads), "
+               f"dpkg -i again (user kept, nothing started), "
                f"dpkg -r (edited {conf} kept), dpkg --purge (configuration and state removed, user left): done")
     finally:
-        if run(["dpkg-query", "-W", "-f=${Status}", PKG]).stdout.strip():
+        left = run(["dpkg-query", "-W", "-f=${Status}", PKG]).stdout
+        if left.strip() and "not-installed" not in left:
             dpkg(["--purge", PKG])
+        shutil.rmtree(f"/var/lib/{PKG}", ignore_errors=True)  # absent before (checked above)
         if user_exists():
             run(["deluser", "--system", "--quiet", PKG])
         if run(["getent", "group", PKG]).returncode == 0:
