@@ -134,8 +134,8 @@ def check_control(t, deb, files, tmp):
     conf_path = os.path.join(ctrl, "conffiles")
     conffiles = sorted(open(conf_path, encoding="utf-8").read().split()) if os.path.exists(conf_path) else []
     etc = sorted(f for f in files if f.startswith("/etc/"))
-    t.expect(conffiles == etc, f"conffiles: exactly the files under /etc; not marked "
-                               f"{sorted(set(etc) - set(conffiles))}, marked but absent {sorted(set(conffiles) - set(etc))}")
+    t.expect(conffiles == etc, f"conffiles: exactly the files under /etc; not marked {sorted(set(etc) - set(conffiles))}, "
+                               f"marked but absent {sorted(set(conffiles) - set(etc))}")
     t.note(f"conffiles: {len(conffiles)}")
     for s in ("postinst", "prerm", "postrm"):
         p = os.path.join(ctrl, s)
@@ -308,8 +308,8 @@ def check_install_locked(t, deb, arch):
         why = "not root"
     elif arch != host:
         why = f"{arch} package on a {host} host"
-    elif "not-installed" not in installed and installed.strip() or user_exists() or os.path.exists("/usr/bin/auv_fw") or os.path.exists(f"/etc/{PKG}") \
-            or os.path.exists(f"/var/lib/{PKG}"):
+    elif ("not-installed" not in installed and installed.strip()) or user_exists() or \
+            any(os.path.exists(p) for p in ("/usr/bin/auv_fw", f"/etc/{PKG}", f"/var/lib/{PKG}")):
         why = (f"{PKG}, its user, /usr/bin/auv_fw, /etc/{PKG} or /var/lib/{PKG} already present "
                f"(not a throw-away machine)")
     if why:
