@@ -1,6 +1,8 @@
 # The README's two commands. Both install what is missing from Debian's packages (idempotent, a no-op
 # when all is there), configure, build and run. Everything else is plain CMake presets.
-#   make test   — the whole CTest suite (unit, closed loop, HIL over vcan; CI runs this)
+#   make test   — the whole CTest suite on the host (unit, closed loop, HIL over vcan, the aarch64 auv_fw in
+#                 the HIL loop), the aarch64 and armhf suites under qemu-user, the Cortex-M7 image under
+#                 qemu-system-arm, and the Debian package checks (CI runs this; docs/vehicle-computer.md)
 #   make demo   — the paper's experiment offline and over CAN (auv_sim + auv_fw on vcan), metrics table, plots
 #   make bench  — Google Benchmark programs and the loop-jitter benchmark next to cyclictest (not part of make test)
 PRESET ?= release
@@ -12,11 +14,19 @@ DEB_PACKAGES := cmake ninja-build g++ make pkg-config \
   libeigen3-dev libtomlplusplus-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev \
   python3 python3-matplotlib python3-numpy \
   can-utils iproute2 kmod user-mode-linux rt-tests
+# ... and what the vehicle-computer part of `make test` and `make deb` needs on top (about 2.5 GB installed,
+# most of it newlib's libstdc++ for the M7): cross compilers, the emulators, GoogleTest's sources for the
+# cross builds, and the package tools.
+CROSS_PACKAGES := g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user googletest \
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm \
+  dpkg-dev file lintian adduser systemd
 
-.PHONY: deps configure build test demo bench clean deb deb-check
+.PHONY: deps deps-cross configure build test test-host test-aarch64 test-armhf test-m7 build-aarch64 build-armhf \
+  build-m7 demo bench clean deb deb-check
 
-deps:
-	@missing=""; for p in $(DEB_PACKAGES); do \
+# $(call install-missing,<packages>): apt-get install those not installed yet.
+define install-missing
+	@missing=""; for p in $(1); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
 	done; \
 	if [ -n "$$missing" ]; then \
@@ -24,6 +34,13 @@ deps:
 	  if [ "$$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi; \
 	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing; \
 	fi
+endef
+
+deps:
+	$(call install-missing,$(DEB_PACKAGES))
+
+deps-cross: deps
+	$(call install-missing,$(CROSS_PACKAGES))
 
 configure: deps
 	cmake --preset $(PRESET) >/dev/null
@@ -31,8 +48,18 @@ configure: deps
 build: configure
 	cmake --build --preset $(PRESET) -j $(JOBS)
 
-test: build
+# The host suite includes hil.aarch64, which runs the aarch64 build's auv_fw: that build comes first.
+test: test-host test-aarch64 test-armhf test-m7 deb-check
+
+test-host: build build-aarch64
 	ctest --preset $(PRESET) -j $(JOBS)
+
+build-aarch64 build-armhf build-m7: build-%: deps-cross
+	cmake --preset $* >/dev/null
+	cmake --build --preset $* -j $(JOBS)
+
+test-aarch64 test-armhf test-m7: test-%: build-%
+	ctest --preset $* -j $(JOBS)
 
 demo: build
 	./sim_host/scripts/demo.sh $(BUILD_DIR)
@@ -42,9 +69,7 @@ bench: build
 
 # The Debian packages (docs/packaging.md): amd64 from the release preset, arm64 from the aarch64 preset
 # (cross build), both left in build/deb/. deb-check runs tests/package/check_deb.py on both.
-deb: deps
-	cmake --preset release >/dev/null && cmake --build --preset release -j $(JOBS)
-	cmake --preset aarch64 >/dev/null && cmake --build --preset aarch64 -j $(JOBS)
+deb: build build-aarch64
 	rm -rf build/deb && mkdir -p build/deb
 	for p in release aarch64; do \
 	  cpack --config build/$$p/CPackConfig.cmake -B build/deb/stage-$$p >/dev/null && \

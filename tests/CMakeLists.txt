@@ -19,6 +19,10 @@ include(GoogleTest)
 set(AUV_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(AUV_CONFIG_DIR ${PROJECT_SOURCE_DIR}/config)
 
+# A test that starts one of the project's programs itself (popen) must start it through the emulator in a
+# cross build: the build machines have no binfmt_misc handler for target binaries (docs/vehicle-computer.md).
+string(JOIN " " AUV_TEST_EMULATOR ${CMAKE_CROSSCOMPILING_EMULATOR})
+
 # auv_add_gtests(DIR <folder> LIBS <libs...> [LABELS <labels...>])
 function(auv_add_gtests)
   cmake_parse_arguments(ARG "" "DIR" "LIBS;LABELS" ${ARGN})
@@ -32,7 +36,7 @@ function(auv_add_gtests)
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main auv_warnings)
     target_compile_definitions(${name} PRIVATE
       AUV_TEST_DATA_DIR="${AUV_TEST_DATA_DIR}" AUV_CONFIG_DIR="${AUV_CONFIG_DIR}"
-      AUV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+      AUV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AUV_TEST_EMULATOR="${AUV_TEST_EMULATOR}")
     gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
   endforeach()
 endfunction()

@@ -43,6 +43,8 @@ struct RunResult {
 RunResult run(const std::string& args, const std::string& input_file) {
   // Built with append(): GCC 12 -O3 raises a false -Wrestrict on chained operator+ of std::string.
   std::string cmd;
+  // In a cross build the tool is a target binary: run it through qemu-user (empty on the host).
+  cmd.append(AUV_TEST_EMULATOR).append(" ");
   cmd.append(1, '\'').append(toolPath()).append("' ").append(args).append(" < '").append(input_file);
   cmd.append("' 2>/dev/null");
   RunResult result;
