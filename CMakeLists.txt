@@ -18,6 +18,16 @@ option(AUV_CORE_ONLY "Build only the OS-free core (bare-metal / cross check)" OF
 # x86-64's baseline SSE2), which rounds once instead of twice and makes a cross-built run differ from the
 # host's in the last bits. docs/vehicle-computer.md records the cross-vs-host comparison this buys.
 add_compile_options(-ffp-contract=off)
+# ... and the same order of every sum. Eigen vectorises with the target's SIMD unit: two-lane SSE2 on x86-64,
+# NEON on aarch64 (whose multiply-add packets are fused by intrinsic, which -ffp-contract=off cannot reach),
+# nothing for doubles on armhf and the M7. The packets change the order of the additions in the NN's
+# products and norms, and with it the last bits. Scalar Eigen everywhere gives the same bits on x86-64,
+# aarch64, armhf and the Cortex-M7 (tests: CrossIdentity.*, m7_replay_qemu, hil.aarch64). The price is host
+# speed, measured in docs/vehicle-computer.md; AUV_PORTABLE_FLOAT=OFF trades the identity for the SIMD path.
+option(AUV_PORTABLE_FLOAT "Same floating-point results on every target (scalar Eigen)" ON)
+if(AUV_PORTABLE_FLOAT)
+  add_compile_definitions(EIGEN_DONT_VECTORIZE)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/toolchain")
 include(AuvWarnings)

@@ -22,7 +22,7 @@ CROSS_PACKAGES := g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user google
   dpkg-dev file lintian adduser systemd
 
 .PHONY: deps deps-cross configure build test test-host test-aarch64 test-armhf test-m7 build-aarch64 build-armhf \
-  build-m7 demo bench clean deb deb-check
+  build-m7 check-all demo bench clean deb deb-check
 
 # $(call install-missing,<packages>): apt-get install those not installed yet.
 define install-missing
@@ -60,6 +60,13 @@ build-aarch64 build-armhf build-m7: build-%: deps-cross
 
 test-aarch64 test-armhf test-m7: test-%: build-%
 	ctest --preset $* -j $(JOBS)
+
+# What does not fit CI's hour: the cross suites in full (the long closed-loop runs under qemu-user, each
+# several minutes; armhf's closed-loop label). make test already covers their scenarios bit for bit through
+# CrossIdentity (docs/vehicle-computer.md).
+check-all: test
+	ctest --preset aarch64-all -j $(JOBS)
+	ctest --preset armhf-all -j $(JOBS)
 
 demo: build
 	./sim_host/scripts/demo.sh $(BUILD_DIR)

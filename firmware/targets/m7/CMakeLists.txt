@@ -63,9 +63,16 @@ add_custom_command(TARGET auv_m7_replay POST_BUILD
 if(NOT AUV_QEMU_SYSTEM_ARM)
   message(FATAL_ERROR "firmware/targets/m7: qemu-system-arm not found (Debian package qemu-system-arm)")
 endif()
+# With AUV_PORTABLE_FLOAT (scalar Eigen on host and target, top-level CMakeLists.txt) the image must equal
+# the host's table bit for bit, not only within the tolerances.
+if(AUV_PORTABLE_FLOAT)
+  set(_m7_expect "PASS: bit-identical")
+else()
+  set(_m7_expect "PASS: ")
+endif()
 add_test(NAME m7_replay_qemu
   COMMAND ${CMAKE_COMMAND} -DQEMU=${AUV_QEMU_SYSTEM_ARM} -DELF=$<TARGET_FILE:auv_m7_replay>
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_qemu.cmake)
+          "-DEXPECT=${_m7_expect}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_qemu.cmake)
 set_tests_properties(m7_replay_qemu PROPERTIES TIMEOUT 300 LABELS m7)
 
 add_test(NAME m7_no_heap_nm

@@ -2,7 +2,7 @@
 # exit status (semihosting SYS_EXIT_EXTENDED, QEMU's own exit status) is 0 AND it printed "PASS: ".
 # (ctest's PASS_REGULAR_EXPRESSION alone would ignore the exit status; the exit status alone would pass an
 # image that never got as far as printing.) The output is echoed for the log.
-# cmake -DQEMU=qemu-system-arm -DELF=<image.elf> -P run_qemu.cmake
+# cmake -DQEMU=qemu-system-arm -DELF=<image.elf> [-DEXPECT="PASS: bit-identical"] -P run_qemu.cmake
 execute_process(
   COMMAND ${QEMU} -M mps2-an500 -nographic -monitor none -serial none
           -semihosting-config enable=on,target=native -icount shift=0 -kernel ${ELF}
@@ -11,6 +11,10 @@ message("${out}${err}")
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the M7 image exited with status ${rc} (1 rows, 2 instruction budget, 3 stack, 125 fault)")
 endif()
-if(NOT "${out}${err}" MATCHES "PASS: ")
-  message(FATAL_ERROR "the M7 image exited 0 without reporting PASS")
+if(NOT DEFINED EXPECT)
+  set(EXPECT "PASS: ")
+endif()
+string(FIND "${out}${err}" "${EXPECT}" at)
+if(at LESS 0)
+  message(FATAL_ERROR "the M7 image exited 0 without reporting '${EXPECT}'")
 endif()

@@ -73,20 +73,26 @@ TEST(ThrusterEffectiveness, LayoutValidation) {
 
 // The allocator's decompositions are fixed-size; with the no-malloc switch any heap use would assert.
 TEST(ThrusterEffectiveness, FixedSizeDecompositionsDoNotAllocate) {
+  // The decompositions the core uses (ThrusterEffectiveness.hpp, ControlAllocator.cpp): the square 8×8
+  // Jacobi SVD without QR preconditioner of [B; 0], and the 3×3 LU of the vertex search.
   const EffectivenessMatrix b = buildEffectiveness(test::blueRov2Heavy());
-  using Matrix8 = Eigen::Matrix<double, 8, 8>;
-  const Matrix8 sym = b.transpose() * b;
+  const SquareEffectivenessMatrix padded = padToSquare(b);
   Eigen::internal::set_is_malloc_allowed(false);
-  const Eigen::JacobiSVD<EffectivenessMatrix> svd(b, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Eigen::ColPivHouseholderQR<EffectivenessMatrix> qr(b);
-  const Eigen::SelfAdjointEigenSolver<Matrix8> eig(sym);
+  const EffectivenessSvd svd(padded, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const int rank = effectivenessRank(b, firstThrustersMask(8));
   const Matrix3 a = Matrix3::Identity() * 2.0;
   const Vector3 sol = a.partialPivLu().solve(Vector3::Ones());
   Eigen::internal::set_is_malloc_allowed(true);
-  EXPECT_EQ(qr.rank(), 6);
+  EXPECT_EQ(rank, 6);
   EXPECT_GT(svd.singularValues()(5), 0.1);
-  EXPECT_NEAR(eig.eigenvalues()(0), 0.0, 1e-12);  // 8 columns in R⁶: two zero eigenvalues
+  EXPECT_EQ(svd.singularValues()(6), 0.0);  // the two zero rows add two exact zeros, sorted last
+  EXPECT_EQ(svd.singularValues()(7), 0.0);
   EXPECT_DOUBLE_EQ(sol(0), 0.5);
+  // Same non-zero singular values as the unpadded 6×8 decomposition (to rounding).
+  const Eigen::JacobiSVD<EffectivenessMatrix> reference(b);
+  for (int i = 0; i < kDof; ++i) {
+    EXPECT_NEAR(svd.singularValues()(i), reference.singularValues()(i), 1e-12 * reference.singularValues()(0));
+  }
 }
 
 // The switch is live: a dynamic allocation under it must trip (death test, so the assert is observed).
