@@ -34,7 +34,7 @@ double conditionRatio(const core::EffectivenessMatrix& b, core::ThrusterMask mas
       m.col(i).setZero();
     }
   }
-  const Eigen::JacobiSVD<core::EffectivenessMatrix> svd(m);
+  const core::EffectivenessSvd svd(core::padToSquare(m));  // the core's own SVD of B (no QR preconditioner)
   return svd.singularValues()(core::kDof - 1) / svd.singularValues()(0);
 }
 

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/QR>
@@ -88,10 +90,12 @@ TEST(ThrusterEffectiveness, FixedSizeDecompositionsDoNotAllocate) {
   EXPECT_EQ(svd.singularValues()(6), 0.0);  // the two zero rows add two exact zeros, sorted last
   EXPECT_EQ(svd.singularValues()(7), 0.0);
   EXPECT_DOUBLE_EQ(sol(0), 0.5);
-  // Same non-zero singular values as the unpadded 6×8 decomposition (to rounding).
-  const Eigen::JacobiSVD<EffectivenessMatrix> reference(b);
+  // The non-zero singular values are those of B: the square roots of the eigenvalues of B Bᵀ (6×6).
+  const Eigen::Matrix<double, kDof, kDof> bbt = b * b.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, kDof, kDof>> eig(bbt);
   for (int i = 0; i < kDof; ++i) {
-    EXPECT_NEAR(svd.singularValues()(i), reference.singularValues()(i), 1e-12 * reference.singularValues()(0));
+    const double sigma = std::sqrt(eig.eigenvalues()(kDof - 1 - i));  // eigenvalues ascend, σ descend
+    EXPECT_NEAR(svd.singularValues()(i), sigma, 1e-9 * svd.singularValues()(0));
   }
 }
 

@@ -8,3 +8,11 @@ foreach(src IN LISTS _offline_tests)
   target_compile_definitions(${name} PRIVATE AUV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   gtest_discover_tests(${name} PROPERTIES LABELS closedloop DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# The same results on every target: the digests of the shipped scenarios' offline runs against one committed
+# list (cross_identity.cmake; docs/vehicle-computer.md). In a cross build auv_offline runs under qemu-user.
+add_test(NAME CrossIdentity.OfflineRunsMatchTheCommittedDigests
+  COMMAND ${CMAKE_COMMAND} -DOFFLINE=$<TARGET_FILE:auv_offline> -DSOURCE=${PROJECT_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cross_identity "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cross_identity.cmake)
+set_tests_properties(CrossIdentity.OfflineRunsMatchTheCommittedDigests PROPERTIES LABELS "closedloop;cross" TIMEOUT 1500)

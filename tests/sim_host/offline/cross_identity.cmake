@@ -1,0 +1,63 @@
+# cross_identity.cmake — the closed-loop results are the same bits on every target (docs/vehicle-computer.md).
+# Runs auv_offline (natively, or under qemu-user in a cross build: EMULATOR) on the shipped scenarios and
+# compares the SHA-256 of every file it writes with tests/data/cross/offline_digests.txt. The host build and
+# each cross build compare with that one committed list, so a pass on both means the x86-64 and the target
+# runs wrote byte-identical CSVs (50 Hz rows of every signal in shortest round-trip decimals, i.e. the
+# doubles themselves).
+#   cmake -DOFFLINE=<auv_offline> -DSOURCE=<repo> -DWORK=<dir> [-DEMULATOR="qemu-aarch64;-L;/usr/..."]
+#         [-DWRITE=ON] -P cross_identity.cmake
+# WRITE=ON rewrites the list from this run (after a change that moves results on purpose; run it with the
+# host build, then let the cross suites confirm the targets agree).
+cmake_minimum_required(VERSION 3.25)
+foreach(v OFFLINE SOURCE WORK)
+  if(NOT DEFINED ${v})
+    message(FATAL_ERROR "cross_identity.cmake: -D${v}=... is required")
+  endif()
+endforeach()
+set(digests ${SOURCE}/tests/data/cross/offline_digests.txt)
+
+# scenario name | duration override [s] (shortened where a full run under qemu-user would take minutes)
+set(runs
+  "npsauv_paper|200"                # the paper: NN, PD, computed torque; 200 s as shipped
+  "npsauv_paper_current_noise|60"   # current + navigation noise (Gauss–Markov, Box–Muller: libm log/cos)
+  "npsauv_paper_esc_fault|80"       # thruster T1 fails at 65 s: the allocator's re-solve on the fault
+  "bluerov2_heavy_square|120")      # the BlueROV2 Heavy, 8 T200 with thruster dynamics, as shipped
+
+file(REMOVE_RECURSE ${WORK})
+set(lines "")
+foreach(run IN LISTS runs)
+  string(REPLACE "|" ";" parts "${run}")
+  list(GET parts 0 name)
+  list(GET parts 1 duration)
+  execute_process(
+    COMMAND ${EMULATOR} ${OFFLINE} -s ${SOURCE}/config/scenarios/${name}.toml -o ${WORK}/${name}
+            --duration-s ${duration}
+    RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "auv_offline on ${name} (${duration} s) failed (${rc}): ${err}")
+  endif()
+  # The CSVs only: metrics.md also reports the wall-clock real-time factor.
+  file(GLOB outputs RELATIVE ${WORK} ${WORK}/${name}/*.csv)
+  list(SORT outputs)
+  foreach(f IN LISTS outputs)
+    file(SHA256 ${WORK}/${f} h)
+    string(APPEND lines "${h}  ${f}\n")
+  endforeach()
+endforeach()
+
+if(WRITE)
+  file(WRITE ${digests} "${lines}")
+  message(STATUS "wrote ${digests}")
+  return()
+endif()
+file(READ ${digests} expected)
+if(NOT lines STREQUAL expected)
+  file(WRITE ${WORK}/digests.txt "${lines}")
+  execute_process(COMMAND diff -u ${digests} ${WORK}/digests.txt OUTPUT_VARIABLE d)
+  message(FATAL_ERROR "the offline runs differ from the committed digests (${digests}):\n${d}\n"
+                      "Files of this run: ${WORK}. If the change is meant, rewrite the list with the host "
+                      "build (-DWRITE=ON) and check the cross suites still agree.")
+endif()
+string(REGEX MATCHALL "\n" n "${lines}")
+list(LENGTH n count)
+message(STATUS "${count} output files identical to the committed digests")
