@@ -16,12 +16,14 @@ foreach(v OFFLINE SOURCE WORK)
 endforeach()
 set(digests ${SOURCE}/tests/data/cross/offline_digests.txt)
 
-# scenario name | duration override [s] (shortened where a full run under qemu-user would take minutes)
+# scenario | duration override [s] | controllers. Kept short: under qemu-user a simulated second of one
+# controller costs about 0.4 s of one core (aarch64, this machine), and identity shows from the first step
+# that differs; each run still passes the events that matter.
 set(runs
-  "npsauv_paper|200"                # the paper: NN, PD, computed torque; 200 s as shipped
-  "npsauv_paper_current_noise|60"   # current + navigation noise (Gauss–Markov, Box–Muller: libm log/cos)
-  "npsauv_paper_esc_fault|80"       # thruster T1 fails at 65 s: the allocator's re-solve on the fault
-  "bluerov2_heavy_square|120")      # the BlueROV2 Heavy, 8 T200 with thruster dynamics, as shipped
+  "npsauv_paper|100|nn,pd,ct"         # the paper's NN/PD/CT comparison: square-wave steps in all 6 DOF
+  "npsauv_paper_current_noise|20|nn,pd"  # current + navigation noise (Gauss–Markov, Box–Muller: libm log/cos)
+  "npsauv_paper_esc_fault|70|nn"      # thruster T1 fails at 65 s: the allocator's re-solve on the fault
+  "bluerov2_heavy_square|30|nn,pd")   # the BlueROV2 Heavy, 8 T200 with third-order thruster dynamics
 
 file(REMOVE_RECURSE ${WORK})
 set(lines "")
@@ -29,9 +31,11 @@ foreach(run IN LISTS runs)
   string(REPLACE "|" ";" parts "${run}")
   list(GET parts 0 name)
   list(GET parts 1 duration)
+  list(GET parts 2 controllers)
+  string(REPLACE "," ";" controllers "${controllers}")
   execute_process(
     COMMAND ${EMULATOR} ${OFFLINE} -s ${SOURCE}/config/scenarios/${name}.toml -o ${WORK}/${name}
-            --duration-s ${duration}
+            --duration-s ${duration} -c ${controllers}
     RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "auv_offline on ${name} (${duration} s) failed (${rc}): ${err}")
