@@ -48,7 +48,7 @@ configure: deps
 build: configure
 	cmake --build --preset $(PRESET) -j $(JOBS)
 
-# The host suite includes hil.aarch64, which runs the aarch64 build's auv_fw: that build comes first.
+# test-host builds the aarch64 preset first: hil.aarch64 (AUV_HIL_AARCH64=ON) runs that build's auv_fw.
 test: test-host test-aarch64 test-armhf test-m7 deb-check
 
 test-host: build build-aarch64

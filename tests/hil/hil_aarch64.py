@@ -76,6 +76,12 @@ def host(ctx):
     info = ctx.guest(timeout_s=360)
     t.note(f"lock-step run with the emulated aarch64 auv_fw: {info.get('sim_seconds', 0):.1f} s on the bus "
            f"for {DURATION_S} s simulated")
+    fw_out = open(ctx.path("fw.out"), encoding="utf-8", errors="replace").read() \
+        if os.path.exists(ctx.path("fw.out")) else ""
+    t.expect("setsockopt failed" not in fw_out,
+             "the emulated auv_fw configured its CAN_RAW socket; it reports 'setsockopt failed': this qemu-user "
+             "does not translate SOL_CAN_RAW options (Debian 12's 7.2 answers ENOPROTOOPT; "
+             "docs/vehicle-computer.md)")
     t.expect(info.get("fw_ready"), "the aarch64 auv_fw came up on the bus")
     t.expect(info.get("sim_rc") == 0, f"auv_sim exits 0 at the end of the duration, got {info.get('sim_rc')}")
     t.expect(info.get("fw_rc") == 0 and info.get("fw_stopped"),
