@@ -106,17 +106,7 @@ def host(ctx):
     fw_sum = hilrun.read_kv(ctx.path("fw.summary")) if os.path.exists(ctx.path("fw.summary")) else {}
     sim_sum = hilrun.read_kv(ctx.path("sim.summary")) if os.path.exists(ctx.path("sim.summary")) else {}
     hil_lockstep.check_status(ctx, frames, fw_sum, t)
-    ticks = int(round(DURATION_S * 1000))
-    t.expect(hilrun.kv_int(sim_sum, "ticks") == ticks, f"auv_sim ran {ticks} ticks, summary ticks="
-                                                       f"{sim_sum.get('ticks')}")
-    t.expect(hilrun.kv_int(fw_sum, "answers") >= ticks - 1,
-             f"the aarch64 auv_fw answered every sample (≥ {ticks - 1}), summary answers={fw_sum.get('answers')}")
-    t.expect(fw_sum.get("state") == "armed", f"armed at the end, summary state={fw_sum.get('state')}")
-    for k in ("nav_bad_length", "nav_bad_crc", "nav_counter_jump", "nav_out_of_range", "rx_unknown_id",
-              "tx_would_block", "tx_errors", "faults", "op_rejected"):
-        t.expect(hilrun.kv_int(fw_sum, k) == 0, f"auv_fw summary {k}=0 in a clean run, got {fw_sum.get(k)}")
-    for k in ("cmd_bad_length", "cmd_bad_crc", "cmd_counter_jump", "cmd_out_of_range", "tx_errors"):
-        t.expect(hilrun.kv_int(sim_sum, k) == 0, f"auv_sim summary {k}=0 in a clean run, got {sim_sum.get(k)}")
+    hil_lockstep.check_clean_run(ctx, by, fw_sum, sim_sum, int(round(DURATION_S * 1000)), t)
     t.note(f"summary: answers={fw_sum.get('answers')} resends={sim_sum.get('resends')} "
            f"worst_step_us={fw_sum.get('worst_step_us')} (emulated)")
 

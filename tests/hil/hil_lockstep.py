@@ -217,6 +217,25 @@ def check_status(ctx, frames, fw_sum, t):
              f"summary status_sent = frames on the bus ({len(states)}), got {fw_sum.get('status_sent')}")
 
 
+def check_clean_run(ctx, by, fw_sum, sim_sum, ticks, t):
+    """A clean lock-step run of `ticks` samples: every tick on the bus without a gap, every sample answered,
+    armed at the end, no reject or send error in either summary."""
+    t.expect(hilrun.kv_int(sim_sum, "ticks") == ticks, f"auv_sim ran {ticks} ticks, summary ticks="
+                                                       f"{sim_sum.get('ticks')}")
+    nav_ticks = sorted({ctx.dbc["NavState"].decode(f.data)["_raw"]["Tick"] for f in by.get(0x110, [])})
+    t.expect(nav_ticks == list(range(len(nav_ticks))) and len(nav_ticks) >= ticks,
+             f"NavState ticks 0..{ticks - 1} without a gap on the bus, saw {len(nav_ticks)} distinct "
+             f"(first {nav_ticks[:3]}, last {nav_ticks[-3:]})")
+    t.expect(hilrun.kv_int(fw_sum, "answers") >= ticks - 1,
+             f"auv_fw answered every sample (≥ {ticks - 1}), summary answers={fw_sum.get('answers')}")
+    t.expect(fw_sum.get("state") == "armed", f"auv_fw armed at the end, summary state={fw_sum.get('state')}")
+    for k in ("nav_bad_length", "nav_bad_crc", "nav_counter_jump", "nav_out_of_range", "rx_unknown_id",
+              "tx_would_block", "tx_errors", "faults", "op_rejected"):
+        t.expect(hilrun.kv_int(fw_sum, k) == 0, f"auv_fw summary {k}=0 in a clean run, got {fw_sum.get(k)}")
+    for k in ("cmd_bad_length", "cmd_bad_crc", "cmd_counter_jump", "cmd_out_of_range", "tx_errors"):
+        t.expect(hilrun.kv_int(sim_sum, k) == 0, f"auv_sim summary {k}=0 in a clean run, got {sim_sum.get(k)}")
+
+
 def host(ctx):
     t = ctx.check
     off = ctx.path("offline")
@@ -248,20 +267,7 @@ def host(ctx):
     sim_sum = hilrun.read_kv(ctx.path("sim.summary")) if os.path.exists(ctx.path("sim.summary")) else {}
     check_status(ctx, frames, fw_sum, t)
     ticks = int(round(DURATION_S * 1000))
-    t.expect(hilrun.kv_int(sim_sum, "ticks") == ticks, f"auv_sim ran {ticks} ticks, summary ticks="
-                                                       f"{sim_sum.get('ticks')}")
-    nav_ticks = sorted({ctx.dbc["NavState"].decode(f.data)["_raw"]["Tick"] for f in by.get(0x110, [])})
-    t.expect(nav_ticks == list(range(len(nav_ticks))) and len(nav_ticks) >= ticks,
-             f"NavState ticks 0..{ticks - 1} without a gap on the bus, saw {len(nav_ticks)} distinct "
-             f"(first {nav_ticks[:3]}, last {nav_ticks[-3:]})")
-    t.expect(hilrun.kv_int(fw_sum, "answers") >= ticks - 1,
-             f"auv_fw answered every sample (≥ {ticks - 1}), summary answers={fw_sum.get('answers')}")
-    t.expect(fw_sum.get("state") == "armed", f"auv_fw armed at the end, summary state={fw_sum.get('state')}")
-    for k in ("nav_bad_length", "nav_bad_crc", "nav_counter_jump", "nav_out_of_range", "rx_unknown_id",
-              "tx_would_block", "tx_errors", "faults", "op_rejected"):
-        t.expect(hilrun.kv_int(fw_sum, k) == 0, f"auv_fw summary {k}=0 in a clean run, got {fw_sum.get(k)}")
-    for k in ("cmd_bad_length", "cmd_bad_crc", "cmd_counter_jump", "cmd_out_of_range", "tx_errors"):
-        t.expect(hilrun.kv_int(sim_sum, k) == 0, f"auv_sim summary {k}=0 in a clean run, got {sim_sum.get(k)}")
+    check_clean_run(ctx, by, fw_sum, sim_sum, ticks, t)
     rows_expected = len([k for k in range(ticks) if k % TELEMETRY_EVERY == 0])
     t.expect(abs(len(rows) - rows_expected) <= 1, f"telemetry rows: one per {TELEMETRY_EVERY} ticks "
                                                   f"(≈ {rows_expected}), got {len(rows)}")
