@@ -87,8 +87,9 @@ TEST(ThrusterEffectiveness, FixedSizeDecompositionsDoNotAllocate) {
   Eigen::internal::set_is_malloc_allowed(true);
   EXPECT_EQ(rank, 6);
   EXPECT_GT(svd.singularValues()(5), 0.1);
-  EXPECT_EQ(svd.singularValues()(6), 0.0);  // the two zero rows add two exact zeros, sorted last
-  EXPECT_EQ(svd.singularValues()(7), 0.0);
+  // The two zero rows add two singular values that are zero to rounding (3.7e-34 measured), sorted last.
+  EXPECT_LT(svd.singularValues()(6), 1e-12 * svd.singularValues()(0));
+  EXPECT_LT(svd.singularValues()(7), 1e-12 * svd.singularValues()(0));
   EXPECT_DOUBLE_EQ(sol(0), 0.5);
   // The non-zero singular values are those of B: the square roots of the eigenvalues of B Bᵀ (6×6).
   const Eigen::Matrix<double, kDof, kDof> bbt = b * b.transpose();
