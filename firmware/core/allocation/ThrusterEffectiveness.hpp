@@ -30,7 +30,8 @@ using ThrusterMask = std::uint32_t;
 /// the block does not fit its stack limit — a heap reference in the core that the bare-metal image's link
 /// fence rejects (docs/m7-image.md). The host never took that branch at run time (NoHeapTest), but the
 /// reference was linked in. The padded matrix has the same non-zero singular values and, for them, the same
-/// singular vectors (U's first six rows, V); the two extra singular values are exactly 0 and sort last.
+/// singular vectors (U's first six rows, V); the two extra singular values are 0 to rounding (~1e-34, far
+/// below the rank threshold) and sort last.
 /// Rounding differs from the 6×8 decomposition by a few ulps (different rotation sequence).
 using SquareEffectivenessMatrix = Eigen::Matrix<Scalar, kMaxThrusters, kMaxThrusters>;
 using EffectivenessSvd = Eigen::JacobiSVD<SquareEffectivenessMatrix, Eigen::NoQRPreconditioner>;
