@@ -1,8 +1,9 @@
 # The README's two commands. Both install what is missing from Debian's packages (idempotent, a no-op
 # when all is there), configure, build and run. Everything else is plain CMake presets.
-#   make test   — the whole CTest suite on the host (unit, closed loop, HIL over vcan, the aarch64 auv_fw in
-#                 the HIL loop), the aarch64 and armhf suites under qemu-user, the Cortex-M7 image under
-#                 qemu-system-arm, and the Debian package checks (CI runs this; docs/vehicle-computer.md)
+#   make test   — the whole CTest suite on the host (unit, closed loop, HIL over vcan), the aarch64 suite under
+#                 qemu-user, the Cortex-M7 image under qemu-system-arm, and the Debian package checks (CI runs
+#                 this; docs/vehicle-computer.md)
+#   make check-all — make test, plus the armhf build and suite under qemu-arm and the cross suites in full
 #   make demo   — the paper's experiment offline and over CAN (auv_sim + auv_fw on vcan), metrics table, plots
 #   make bench  — Google Benchmark programs and the loop-jitter benchmark next to cyclictest (not part of make test)
 PRESET ?= release
@@ -49,7 +50,7 @@ build: configure
 	cmake --build --preset $(PRESET) -j $(JOBS)
 
 # test-host builds the aarch64 preset first: hil.aarch64 (AUV_HIL_AARCH64=ON) runs that build's auv_fw.
-test: test-host test-aarch64 test-armhf test-m7 deb-check
+test: test-host test-aarch64 test-m7 deb-check
 
 test-host: build build-aarch64
 	ctest --preset $(PRESET) -j $(JOBS)
@@ -61,10 +62,12 @@ build-aarch64 build-armhf build-m7: build-%: deps-cross
 test-aarch64 test-armhf test-m7: test-%: build-%
 	ctest --preset $* -j $(JOBS)
 
-# What does not fit CI's hour: the cross suites in full (the long closed-loop runs under qemu-user, each
-# several minutes; armhf's closed-loop label). make test already covers their scenarios bit for bit through
-# CrossIdentity (docs/vehicle-computer.md).
-check-all: test
+# What does not fit CI's hour (measured, docs/vehicle-computer.md): the armhf target, whose cross build alone
+# takes about 20 min on this 2-core machine (the slowest of the four), and the cross suites in full (the five
+# long closed-loop runs under qemu-user, several minutes each; make test covers their scenarios bit for bit
+# through CrossIdentity).
+check-all: test build-armhf
+	ctest --preset armhf -j $(JOBS)
 	ctest --preset aarch64-all -j $(JOBS)
 	ctest --preset armhf-all -j $(JOBS)
 
