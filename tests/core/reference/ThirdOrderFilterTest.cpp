@@ -25,6 +25,11 @@ constexpr std::array<Case, 7> kCases{
     {{0.25, 0.001}, {0.5, 0.001}, {1.0, 0.01}, {2.0, 0.25}, {0.5, 2.0}, {3.0, 1.5}, {40.0, 0.15}}};
 
 TEST(ThirdOrderFilterTest, PhiAndGammaEqualTheMatrixExponential) {
+  // The reference is computed in long double. Where long double is only a double (armhf: 53-bit mantissa),
+  // the reference itself carries ~1e4 ulp at ω·dt = 6, so Φ is checked to 1e-11 there instead of 1e-14.
+  constexpr bool kExtendedReference =
+      std::numeric_limits<long double>::digits > std::numeric_limits<double>::digits;
+  constexpr Scalar kPhiTolerance = kExtendedReference ? 1e-14 : 1e-11;
   for (const Case& c : kCases) {
     const test::Matrix4L ref = test::augmentedExponential(c.w_rad_s, c.dt_s);
     const Matrix3 phi = ThirdOrderFilter::transitionMatrix(c.w_rad_s, c.dt_s);
@@ -32,7 +37,7 @@ TEST(ThirdOrderFilterTest, PhiAndGammaEqualTheMatrixExponential) {
     for (int r = 0; r < 3; ++r) {
       for (int k = 0; k < 3; ++k) {
         const Scalar expected = static_cast<Scalar>(ref(r, k));
-        EXPECT_NEAR(phi(r, k), expected, 1e-14 * (1.0 + std::abs(expected)))
+        EXPECT_NEAR(phi(r, k), expected, kPhiTolerance * (1.0 + std::abs(expected)))
             << "w=" << c.w_rad_s << " dt=" << c.dt_s;
       }
       // Γ entry by entry to 1e-12 *relative*: Γ₁ ≈ h³/6 is ~1e-12 at 1 kHz and must keep its digits.
