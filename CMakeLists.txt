@@ -22,7 +22,7 @@ add_compile_options(-ffp-contract=off)
 # NEON on aarch64 (whose multiply-add packets are fused by intrinsic, which -ffp-contract=off cannot reach),
 # nothing for doubles on armhf and the M7. The packets change the order of the additions in the NN's
 # products and norms, and with it the last bits. Scalar Eigen everywhere gives the same bits on x86-64,
-# aarch64, armhf and the Cortex-M7 (tests: CrossIdentity.*, m7_replay_qemu, hil.aarch64). The price is host
+# aarch64 and the Cortex-M7 (tests: CrossIdentity.*, m7_replay_qemu); armhf still differs in the last bits. The price is host
 # speed, measured in docs/vehicle-computer.md; AUV_PORTABLE_FLOAT=OFF trades the identity for the SIMD path.
 option(AUV_PORTABLE_FLOAT "Same floating-point results on every target (scalar Eigen)" ON)
 if(AUV_PORTABLE_FLOAT)
