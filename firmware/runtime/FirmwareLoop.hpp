@@ -41,8 +41,8 @@ struct LoopStats {
   std::uint64_t worst_wake_latency_ns = 0U;  //!< free-running: latest wake-up after its deadline [ns]
   std::uint64_t sleep_errors = 0U;           //!< clock_nanosleep failures (the loop then paces on the clock)
   std::uint64_t telemetry_pushed = 0U;
-  std::uint64_t telemetry_dropped = 0U;      //!< rows refused by a full ring
-  std::uint32_t link_down_events = 0U;       //!< link up → down transitions seen
+  std::uint64_t telemetry_dropped = 0U;                       //!< rows refused by a full ring
+  std::uint32_t link_down_events = 0U;                        //!< link up → down transitions seen
   std::array<std::uint32_t, kLatencyBins> wake_latency_us{};  //!< free-running histogram
 };
 
@@ -61,7 +61,9 @@ class FirmwareLoop {
   /// Published by the loop for a non-real-time observer (any thread, lock-free): link state, link-down
   /// events, supervisor state (wire value) and whether run() has returned.
   [[nodiscard]] bool linkUp() const { return link_up_pub_.load(std::memory_order_relaxed); }
-  [[nodiscard]] std::uint32_t linkDownEvents() const { return link_down_pub_.load(std::memory_order_relaxed); }
+  [[nodiscard]] std::uint32_t linkDownEvents() const {
+    return link_down_pub_.load(std::memory_order_relaxed);
+  }
   [[nodiscard]] std::uint8_t state() const { return state_pub_.load(std::memory_order_relaxed); }
   [[nodiscard]] bool finished() const { return finished_.load(std::memory_order_acquire); }
   /// The loop's heartbeat: its iteration count (mod 2^32), published with a relaxed store per iteration (no

@@ -231,8 +231,7 @@ void ControlAllocator::weightedPseudoInverse(ThrusterMask mask, PseudoInverse& p
   if (sv(0) > 0.0) {
     for (int i = 0; i < kDof; ++i) {
       if (sv(i) > kEffectivenessRankTolerance * sv(0)) {
-        pinv.noalias() +=
-            (svd.matrixV().col(i) / sv(i)) * svd.matrixU().col(i).head<kDof>().transpose();
+        pinv.noalias() += (svd.matrixV().col(i) / sv(i)) * svd.matrixU().col(i).head<kDof>().transpose();
         ++r;
       }
     }

@@ -9,13 +9,13 @@
 
 #include <atomic>
 #include <chrono>
-#include <thread>
 #include <csignal>
 #include <cstring>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <thread>
 
 #include "app/ControlLaw.hpp"
 #include "app/ControllerNode.hpp"
@@ -39,7 +39,9 @@ namespace lb = auv::hal::linux_backend;
 std::atomic<bool> g_stop{false};  // set by SIGINT/SIGTERM; read by the loop (lock-free, async-signal-safe)
 static_assert(std::atomic<bool>::is_always_lock_free);
 
-extern "C" void onSignal(int /*sig*/) { g_stop.store(true, std::memory_order_relaxed); }
+extern "C" void onSignal(int /*sig*/) {
+  g_stop.store(true, std::memory_order_relaxed);
+}
 
 struct LoopContext {
   auv::runtime::FirmwareLoop* loop = nullptr;
@@ -78,7 +80,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"free_running", "lock_step"}));
   app.add_option("--telemetry", telemetry_path, "write the telemetry CSV here");
   app.add_option("--summary", summary_path, "write the key=value run summary here on exit");
-  app.add_option("--duration-s", duration_s, "stop after this wall-clock time [s]")->check(CLI::PositiveNumber);
+  app.add_option("--duration-s", duration_s, "stop after this wall-clock time [s]")
+      ->check(CLI::PositiveNumber);
   app.add_flag("--no-rt", no_rt, "do not ask for mlockall, SCHED_FIFO or CPU affinity");
   app.add_flag("--check-config", check_config,
                "load and validate the configuration, then exit (0 valid, 1 rejected); opens nothing");
@@ -98,7 +101,8 @@ int main(int argc, char** argv) {
     fw.can_interface = interface;
   }
   if (!timing_name.empty()) {
-    fw.timing = timing_name == "lock_step" ? auv::config::LoopTiming::kLockStep : auv::config::LoopTiming::kFreeRunning;
+    fw.timing = timing_name == "lock_step" ? auv::config::LoopTiming::kLockStep
+                                           : auv::config::LoopTiming::kFreeRunning;
   }
   const bool lock_step = fw.timing == auv::config::LoopTiming::kLockStep;
 
@@ -110,8 +114,8 @@ int main(int argc, char** argv) {
   }
   if (check_config) {
     std::cerr << "auv_fw: configuration ok: " << config_path << " (" << fw.name << ", controller "
-              << fw.controller_file << ", thrusters " << fw.thrusters_file << ", trajectory " << fw.trajectory_file
-              << ")\n";
+              << fw.controller_file << ", thrusters " << fw.thrusters_file << ", trajectory "
+              << fw.trajectory_file << ")\n";
     return 0;
   }
 
@@ -125,7 +129,8 @@ int main(int argc, char** argv) {
   auto port = std::make_unique<lb::SocketCanPort>(can_cfg);
   const lb::SocketCanOpenResult opened = port->open();
   if (!opened.ok()) {
-    if (opened.error == lb::SocketCanOpenError::kNoCanSupport || opened.error == lb::SocketCanOpenError::kInvalidName ||
+    if (opened.error == lb::SocketCanOpenError::kNoCanSupport ||
+        opened.error == lb::SocketCanOpenError::kInvalidName ||
         opened.error == lb::SocketCanOpenError::kTooManyFilters) {
       std::cerr << "auv_fw: CAN " << fw.can_interface << ": " << lb::toString(opened.error) << "\n";
       return 2;
@@ -176,7 +181,8 @@ int main(int argc, char** argv) {
     }
   }
   lb::RealtimeThreadOptions rt;
-  rt.stack_bytes = std::size_t{256} * 1024U;  // [byte] the loop needs a few kB; a small stack is little to lock
+  rt.stack_bytes =
+      std::size_t{256} * 1024U;  // [byte] the loop needs a few kB; a small stack is little to lock
   auv::runtime::CpuDmaLatency dma_latency;
   if (no_rt) {
     rt.fifo_priority = 0;
@@ -233,8 +239,8 @@ int main(int argc, char** argv) {
     if (loop.linkDownEvents() != downs || loop.linkUp() != link_up) {
       downs = loop.linkDownEvents();
       link_up = loop.linkUp();
-      std::cerr << "auv_fw: CAN " << fw.can_interface << (link_up ? " link up" : " link down") << " (down events "
-                << downs << ")\n";
+      std::cerr << "auv_fw: CAN " << fw.can_interface << (link_up ? " link up" : " link down")
+                << " (down events " << downs << ")\n";
     }
     if (loop.state() != state) {
       state = loop.state();

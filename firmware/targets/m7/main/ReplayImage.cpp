@@ -33,22 +33,24 @@ namespace sh = auv::m7::semihosting;
 const ReplayRow kExpected[] = {
 #include "tests/data/m7/replay_expected.inc"
 };
-static_assert(sizeof(kExpected) / sizeof(kExpected[0]) == static_cast<std::size_t>(auv::m7::kReplayRows),
-              "tests/data/m7/replay_expected.inc has the wrong number of rows: regenerate it (docs/m7-image.md)");
+static_assert(
+    sizeof(kExpected) / sizeof(kExpected[0]) == static_cast<std::size_t>(auv::m7::kReplayRows),
+    "tests/data/m7/replay_expected.inc has the wrong number of rows: regenerate it (docs/m7-image.md)");
 
 // ---- tolerances (docs/m7-image.md, "Bit identity") -------------------------------------------------------
-// Both builds compile with -ffp-contract=off (top-level CMakeLists.txt: no vfma.f64 contraction), so + − × ÷ √
-// round identically; what differs is Eigen's SSE2 vectorisation on x86-64 (products and norms summed in a
+// Both builds compile with -ffp-contract=off (top-level CMakeLists.txt: no vfma.f64 contraction), so + − × ÷
+// √ round identically; what differs is Eigen's SSE2 vectorisation on x86-64 (products and norms summed in a
 // different order than the M7's scalar loops): a host build with -DEIGEN_DONT_VECTORIZE matches this image
 // bit for bit (docs/m7-image.md); newlib's libm could differ from glibc's too, but did not in this run. The
 // first armed step already differs in the last bits, and the closed loop (plant → NN adaptation →
 // commands) carries that along. Measured over this 2 s run (docs/m7-image.md): |Δ command|
 // ≤ 5.5e-11, relative |Δ‖Ŵ‖|, |Δ‖V̂‖| ≤ 4.3e-11, |Δ η| ≤ 6.9e-18 m, every ThrusterCmd field equal. The bounds
 // sit two orders of magnitude above that and far below anything the wire (1/32767) or a thruster can show.
-constexpr double kTolCommand = 1e-8;       //!< |Δ command| [-] (command ∈ [−1, 1])
-constexpr int kTolWireLsb = 1;             //!< |Δ ThrusterCmd field| [1/32767]: one rounding-edge flip at most
+constexpr double kTolCommand = 1e-8;  //!< |Δ command| [-] (command ∈ [−1, 1])
+constexpr int kTolWireLsb = 1;        //!< |Δ ThrusterCmd field| [1/32767]: one rounding-edge flip at most
 constexpr double kTolNormRelative = 1e-8;  //!< |Δ‖Ŵ‖|/‖Ŵ‖, |Δ‖V̂‖|/‖V̂‖ [-]
-constexpr double kTolEta = 1e-12;          //!< |Δ η| [m, rad] (the plant moves up to 0.15 m in 2 s: 1 ulp = 2.8e-17 m)
+constexpr double kTolEta =
+    1e-12;  //!< |Δ η| [m, rad] (the plant moves up to 0.15 m in 2 s: 1 ulp = 2.8e-17 m)
 /// 1 ms at 400 MHz (the slowest STM32H7 / i.MX RT class part in the brief) at one instruction per cycle.
 constexpr std::uint64_t kInstructionBudget = 400'000U;
 
@@ -180,15 +182,15 @@ std::uint32_t stackUsedBytes() {
 // ---- comparison ------------------------------------------------------------------------------------------
 struct Compare {
   std::size_t rows = 0U;
-  bool structure_ok = true;      //!< step, state, readiness equal on every row
-  std::uint32_t doubles = 0U;    //!< doubles compared
-  std::uint32_t identical = 0U;  //!< … of them bit-identical
-  std::uint32_t wire_equal = 0U; //!< ThrusterCmd fields equal
+  bool structure_ok = true;       //!< step, state, readiness equal on every row
+  std::uint32_t doubles = 0U;     //!< doubles compared
+  std::uint32_t identical = 0U;   //!< … of them bit-identical
+  std::uint32_t wire_equal = 0U;  //!< ThrusterCmd fields equal
   std::uint32_t wire_fields = 0U;
-  int wire_max = 0;              //!< largest |Δ field| [LSB]
-  double command_max = 0.0;      //!< largest |Δ command|
-  double norm_rel_max = 0.0;     //!< largest relative |Δ‖Ŵ‖|, |Δ‖V̂‖|
-  double eta_max = 0.0;          //!< largest |Δ η|
+  int wire_max = 0;                             //!< largest |Δ field| [LSB]
+  double command_max = 0.0;                     //!< largest |Δ command|
+  double norm_rel_max = 0.0;                    //!< largest relative |Δ‖Ŵ‖|, |Δ‖V̂‖|
+  double eta_max = 0.0;                         //!< largest |Δ η|
   std::uint32_t first_diff_step = 0xFFFFFFFFU;  //!< first step with any non-identical double
 };
 
@@ -264,8 +266,7 @@ extern "C" int m7Main() {
   constexpr std::uint32_t kCalibrationLoops = 1'000'000U;
   const std::uint32_t cal_ticks = ticksForLoop(kCalibrationLoops);
   // Instructions per 1000 SysTick ticks (2 instructions per loop iteration).
-  const std::uint64_t insn_per_kilotick =
-      cal_ticks > 0U ? 2000ULL * kCalibrationLoops / cal_ticks : 0U;
+  const std::uint64_t insn_per_kilotick = cal_ticks > 0U ? 2000ULL * kCalibrationLoops / cal_ticks : 0U;
 
   auto* law = ::new (static_cast<void*>(g_law_storage)) auv::m7::ReplayCoreLaw(&sysTicks);
   const auv::core::CoreParams params = auv::m7::replayCoreParams();
@@ -275,20 +276,20 @@ extern "C" int m7Main() {
     fail.print();
     return 1;
   }
-  const auv::m7::ReplayResult res =
-      auv::m7::runReplay(*law, params.thrusters, auv::m7::replayNodeConfig(), &sysTicks, &compareRow, &g_compare);
+  const auv::m7::ReplayResult res = auv::m7::runReplay(*law, params.thrusters, auv::m7::replayNodeConfig(),
+                                                       &sysTicks, &compareRow, &g_compare);
   const Compare& c = g_compare;
   const auv::m7::ReplayTiming& lt = law->timing();
   const auv::m7::ReplayTiming& nt = res.node_timing;
 
   Line line;
-  line << "m7 replay: " << static_cast<std::uint64_t>(c.rows) << " rows, " << static_cast<std::uint64_t>(res.armed_steps)
-       << " armed steps, run " << (res.ok ? "ok" : "FAILED");
+  line << "m7 replay: " << static_cast<std::uint64_t>(c.rows) << " rows, "
+       << static_cast<std::uint64_t>(res.armed_steps) << " armed steps, run " << (res.ok ? "ok" : "FAILED");
   line.print();
   line << "bit-identical doubles: " << static_cast<std::uint64_t>(c.identical) << "/"
-       << static_cast<std::uint64_t>(c.doubles) << "; ThrusterCmd fields equal: "
-       << static_cast<std::uint64_t>(c.wire_equal) << "/" << static_cast<std::uint64_t>(c.wire_fields)
-       << " (max |d| " << c.wire_max << " LSB)";
+       << static_cast<std::uint64_t>(c.doubles)
+       << "; ThrusterCmd fields equal: " << static_cast<std::uint64_t>(c.wire_equal) << "/"
+       << static_cast<std::uint64_t>(c.wire_fields) << " (max |d| " << c.wire_max << " LSB)";
   line.print();
   line << "max |d command| ";
   line.sci(c.command_max) << ", max rel |d norm| ";
@@ -301,16 +302,21 @@ extern "C" int m7Main() {
   }
   line.print();
   line << "calibration: " << static_cast<std::uint64_t>(cal_ticks) << " SysTick ticks for "
-       << 2ULL * kCalibrationLoops << " instructions (" << insn_per_kilotick << " instructions per 1000 ticks)";
+       << 2ULL * kCalibrationLoops << " instructions (" << insn_per_kilotick
+       << " instructions per 1000 ticks)";
   line.print();
-  const std::uint64_t law_mean = lt.law_steps > 0U ? instructions(lt.law_total, insn_per_kilotick) / lt.law_steps : 0U;
-  const std::uint64_t node_mean = nt.node_ticks > 0U ? instructions(nt.node_total, insn_per_kilotick) / nt.node_ticks : 0U;
+  const std::uint64_t law_mean =
+      lt.law_steps > 0U ? instructions(lt.law_total, insn_per_kilotick) / lt.law_steps : 0U;
+  const std::uint64_t node_mean =
+      nt.node_ticks > 0U ? instructions(nt.node_total, insn_per_kilotick) / nt.node_ticks : 0U;
   const std::uint64_t node_max = instructions(nt.node_max, insn_per_kilotick);
   line << "instructions per control-core step: mean " << law_mean << ", max "
-       << instructions(lt.law_max, insn_per_kilotick) << " (" << static_cast<std::uint64_t>(lt.law_steps) << " steps)";
+       << instructions(lt.law_max, insn_per_kilotick) << " (" << static_cast<std::uint64_t>(lt.law_steps)
+       << " steps)";
   line.print();
-  line << "instructions per law reset on arming (ControlCore::init): max " << instructions(lt.reset_max, insn_per_kilotick)
-       << " (" << static_cast<std::uint64_t>(lt.resets) << " resets)";
+  line << "instructions per law reset on arming (ControlCore::init): max "
+       << instructions(lt.reset_max, insn_per_kilotick) << " (" << static_cast<std::uint64_t>(lt.resets)
+       << " resets)";
   line.print();
   line << "instructions per node iteration (decode+supervisor+core+encode): mean " << node_mean << ", max "
        << node_max << " (budget " << kInstructionBudget << ")";
@@ -340,7 +346,8 @@ extern "C" int m7Main() {
     line.print();
     return 3;
   }
-  line << (c.identical == c.doubles ? "PASS: bit-identical to the host" : "PASS: within tolerance of the host");
+  line << (c.identical == c.doubles ? "PASS: bit-identical to the host"
+                                    : "PASS: within tolerance of the host");
   line.print();
   return 0;
 }

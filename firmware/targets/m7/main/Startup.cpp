@@ -39,11 +39,21 @@ constexpr std::size_t kVectors = 16U;  //!< the Armv7-M system exceptions; no de
 // Vector table (Armv7-M ARM B1.5.3): initial SP, then the handlers. m7.ld places it at the start of flash.
 __attribute__((section(".isr_vector"), used)) const Vector kVectorTable[kVectors] = {
     reinterpret_cast<Vector>(__stack_top),  // NOLINT: the table's first word is the initial stack pointer
-    Reset_Handler,  Fault_Handler,  // Reset, NMI
-    Fault_Handler,  Fault_Handler,  Fault_Handler,  Fault_Handler,  // HardFault, MemManage, BusFault, UsageFault
-    nullptr,        nullptr,        nullptr,        nullptr,  // reserved
-    Fault_Handler,  Fault_Handler,  // SVCall, DebugMonitor
-    nullptr,        Fault_Handler,  Fault_Handler,  // reserved, PendSV, SysTick
+    Reset_Handler,
+    Fault_Handler,  // Reset, NMI
+    Fault_Handler,
+    Fault_Handler,
+    Fault_Handler,
+    Fault_Handler,  // HardFault, MemManage, BusFault, UsageFault
+    nullptr,
+    nullptr,
+    nullptr,
+    nullptr,  // reserved
+    Fault_Handler,
+    Fault_Handler,  // SVCall, DebugMonitor
+    nullptr,
+    Fault_Handler,
+    Fault_Handler,  // reserved, PendSV, SysTick
 };
 
 extern "C" void Reset_Handler() {
