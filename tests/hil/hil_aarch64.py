@@ -17,7 +17,6 @@ User-Mode Linux on this VM.
 import os
 import struct
 import sys
-import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import dbc  # noqa: E402
@@ -29,24 +28,8 @@ EM_AARCH64 = 183  # ELF e_machine of AArch64 (the System V ABI's machine table)
 
 
 def guest(ctx):
-    procs = hilrun.Procs(ctx.work)
-    bus = hilrun.Bus(ctx.ifname)
-    dump, _ = ctx.start_candump(procs)
-    time.sleep(0.3)
-    fw = ctx.start_fw(procs)
-    info = {"fw_ready": hilrun.wait_fw_ready(ctx, bus, fw, timeout=90.0)}
-    t0 = time.time()
-    sim = ctx.start_sim(procs, DURATION_S)
-    info["sim_rc"] = procs.wait(sim, 300)
-    info["sim_seconds"] = time.time() - t0
-    if info["sim_rc"] is None:
-        procs.stop(sim, timeout=5)
-    time.sleep(0.2)
-    info["fw_rc"], info["fw_stopped"] = procs.stop(fw, timeout=30.0)
-    time.sleep(0.3)
-    procs.stop_logger(dump)
-    bus.close()
-    ctx.save_guest(info)
+    # The emulated controller starts and stops more slowly: longer bounds than group a's.
+    hil_lockstep.run_guest(ctx, DURATION_S, ready_timeout_s=90.0, sim_timeout_s=300, fw_stop_timeout_s=30.0)
 
 
 def elf_machine(path):

@@ -39,25 +39,31 @@ NAV_SIGNALS = ["PosX", "PosY", "PosZ", "Roll", "Pitch", "Yaw", "VelU", "VelV", "
 OURS = {0x010, 0x100, 0x110, 0x180, 0x300}
 
 
-def guest(ctx):
+def run_guest(ctx, duration_s, ready_timeout_s=60.0, sim_timeout_s=200, fw_stop_timeout_s=15.0):
+    """The CAN part of a lock-step run: candump, auv_fw (through ctx.fw_prefix, e.g. qemu-user), then auv_sim
+    for duration_s; every process stopped within its bound; the outcome saved for the host part."""
     procs = hilrun.Procs(ctx.work)
     bus = hilrun.Bus(ctx.ifname)
     dump, _ = ctx.start_candump(procs)
     time.sleep(0.3)
     fw = ctx.start_fw(procs)
-    info = {"fw_ready": hilrun.wait_fw_ready(ctx, bus, fw)}
+    info = {"fw_ready": hilrun.wait_fw_ready(ctx, bus, fw, timeout=ready_timeout_s)}
     t0 = time.time()
-    sim = ctx.start_sim(procs, DURATION_S)
-    info["sim_rc"] = procs.wait(sim, 200)
+    sim = ctx.start_sim(procs, duration_s)
+    info["sim_rc"] = procs.wait(sim, sim_timeout_s)
     info["sim_seconds"] = time.time() - t0
     if info["sim_rc"] is None:
         procs.stop(sim, timeout=5)
     time.sleep(0.2)
-    info["fw_rc"], info["fw_stopped"] = procs.stop(fw)
+    info["fw_rc"], info["fw_stopped"] = procs.stop(fw, timeout=fw_stop_timeout_s)
     time.sleep(0.3)
     procs.stop_logger(dump)
     bus.close()
     ctx.save_guest(info)
+
+
+def guest(ctx):
+    run_guest(ctx, DURATION_S)
 
 
 def frames_by_id(frames):
