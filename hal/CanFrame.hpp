@@ -11,10 +11,10 @@ inline constexpr std::uint8_t kCanClassicMaxData = 8U;
 inline constexpr std::uint8_t kCanFdMaxData = 64U;
 
 struct CanFrame {
-  std::uint32_t id = 0U;          //!< 11-bit standard or 29-bit extended identifier (no flag bits)
-  std::uint8_t len = 0U;          //!< payload length [bytes]: 0…8 classic; 0…8,12,16,20,24,32,48,64 FD
-  bool extended = false;          //!< 29-bit identifier
-  bool fd = false;                //!< CAN FD frame (bit-rate switch assumed)
+  std::uint32_t id = 0U;  //!< 11-bit standard or 29-bit extended identifier (no flag bits)
+  std::uint8_t len = 0U;  //!< payload length [bytes]: 0…8 classic; 0…8,12,16,20,24,32,48,64 FD
+  bool extended = false;  //!< 29-bit identifier
+  bool fd = false;        //!< CAN FD frame (bit-rate switch assumed)
   std::array<std::uint8_t, kCanFdMaxData> data{};
   std::uint64_t timestamp_ns = 0U;  //!< receive time on the monotonic clock [ns]; 0 when unknown
 };

@@ -19,10 +19,10 @@ struct CanPortStatus {
   bool link_up = false;
   bool bus_off = false;
   bool error_passive = false;
-  std::uint32_t tx_dropped = 0U;       //!< frames not sent because the queue was full
-  std::uint32_t rx_overflows = 0U;     //!< controller/queue overflows reported by the backend
-  std::uint32_t error_frames = 0U;     //!< error frames seen
-  std::uint32_t reconnects = 0U;       //!< successful re-opens after the link went away
+  std::uint32_t tx_dropped = 0U;    //!< frames not sent because the queue was full
+  std::uint32_t rx_overflows = 0U;  //!< controller/queue overflows reported by the backend
+  std::uint32_t error_frames = 0U;  //!< error frames seen
+  std::uint32_t reconnects = 0U;    //!< successful re-opens after the link went away
 };
 
 class CanPort {

@@ -9,9 +9,9 @@
 namespace auv::hal {
 
 enum class SleepResult : std::int8_t {
-  kOk = 1,            //!< slept until the deadline (woke at or after it)
-  kAlreadyPast = 0,   //!< the deadline had passed on entry; returned at once (the caller counts an overrun)
-  kError = -1,        //!< the clock or the sleep failed; the caller must not assume any time has passed
+  kOk = 1,           //!< slept until the deadline (woke at or after it)
+  kAlreadyPast = 0,  //!< the deadline had passed on entry; returned at once (the caller counts an overrun)
+  kError = -1,       //!< the clock or the sleep failed; the caller must not assume any time has passed
 };
 
 class Clock {

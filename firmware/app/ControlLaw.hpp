@@ -18,7 +18,8 @@ class ControlLaw {
   virtual ~ControlLaw() = default;
 
   /// One control period. Must be bounded, allocation-free and never return non-finite commands.
-  [[nodiscard]] virtual const core::CoreOutput& step(const core::Measurement& measurement, std::uint64_t tick) = 0;
+  [[nodiscard]] virtual const core::CoreOutput& step(const core::Measurement& measurement,
+                                                     std::uint64_t tick) = 0;
 
   /// Start afresh at pose `eta` [m, rad] (called by the controller node when it arms): the reference rests
   /// at eta and any adaptive state returns to its configured initial value. Allocation-free. False if the
@@ -50,7 +51,8 @@ class CoreControlLaw final : public ControlLaw {
     faulted_ = mask;
     core_.setDisabledThrusters(faulted_);
   }
-  [[nodiscard]] const core::CoreOutput& step(const core::Measurement& measurement, std::uint64_t tick) override {
+  [[nodiscard]] const core::CoreOutput& step(const core::Measurement& measurement,
+                                             std::uint64_t tick) override {
     return core_.step(measurement, tick);
   }
   [[nodiscard]] core::ControlCore& core() { return core_; }

@@ -115,7 +115,8 @@ const NodeTelemetry& ControllerNode::tick(std::uint64_t now_ns, const LoopTiming
   const SupervisorDecision& decision = supervisor_.update(in);
   if (decision.transitioned && decision.state == SupervisorState::kArmed) {
     // Reset on the first step after arming, with that step's measurement: the Arm frame and the next sample
-    // may arrive in different iterations (SocketCAN) or in one (in-process bus) — both reset at the same pose.
+    // may arrive in different iterations (SocketCAN) or in one (in-process bus) — both reset at the same
+    // pose.
     reset_pending_ = true;
   }
 
@@ -204,7 +205,8 @@ void ControllerNode::sendCommand(const core::ThrusterVector& command, std::uint3
   msg.nav_tick = nav_tick;
   msg.readiness = readiness;
   hal::CanFrame frame{};
-  if (protocol::ThrusterCmdCodec::encode(msg, cmd_counter_.next(), frame) == protocol::EncodeStatus::kNonFinite) {
+  if (protocol::ThrusterCmdCodec::encode(msg, cmd_counter_.next(), frame) ==
+      protocol::EncodeStatus::kNonFinite) {
     return;  // cannot happen (commands are gated finite); nothing is sent rather than garbage
   }
   static_cast<void>(hal::sendCounted(*port_, frame, stats_.tx));
@@ -222,7 +224,8 @@ void ControllerNode::sendStatus(const LoopTiming& timing) {
   all.unknown_id += stats_.rx_unknown_id;
   msg.rx = protocol::summarize(all);
   hal::CanFrame frame{};
-  if (protocol::ControllerStatusCodec::encode(msg, status_counter_.next(), frame) == protocol::EncodeStatus::kNonFinite) {
+  if (protocol::ControllerStatusCodec::encode(msg, status_counter_.next(), frame) ==
+      protocol::EncodeStatus::kNonFinite) {
     return;
   }
   if (hal::sendCounted(*port_, frame, stats_.tx) == hal::IoResult::kOk) {

@@ -1,5 +1,5 @@
-// ControllerNode.hpp — the controller side of one loop iteration on the bus (SPEC §5), the same code in auv_fw
-// (SocketCAN), the offline runner (in-process bus) and the tests. Data flows one way:
+// ControllerNode.hpp — the controller side of one loop iteration on the bus (SPEC §5), the same code in
+// auv_fw (SocketCAN), the offline runner (in-process bus) and the tests. Data flows one way:
 //   drain port → validate/decode (NavState, EStopArm, EscFeedback) → Supervisor::update → law step (armed
 //   only) → gate → encode ThrusterCmd → send → every status_every-th iteration ControllerStatus → send.
 // OS-free: the port, the time and the law are passed in; no heap, no exceptions, bounded loops.
@@ -10,7 +10,8 @@
 //                 wall-clock timing. Every new sample is answered by exactly one ThrusterCmd carrying its
 //                 NavTick (Engaged when armed, else Standby zeros): the simulator waits for that answer.
 //                 An iteration without a new sample sends nothing while armed, Standby zeros otherwise
-//                 (after the first answer only, so a Standby can never be mistaken for the answer to sample 0).
+//                 (after the first answer only, so a Standby can never be mistaken for the answer to sample
+//                 0).
 //   free-running  the caller runs one iteration per 1 kHz period; the law steps every iteration with the
 //                 newest fresh sample (zero-order hold of the navigation), the law's tick is the iteration
 //                 count, and a ThrusterCmd goes out every iteration.
@@ -52,12 +53,12 @@ struct LoopTiming {
 
 /// One iteration's record for telemetry (a POD: copied into the lock-free ring by auv_fw).
 struct NodeTelemetry {
-  std::uint64_t iteration = 0U;     //!< tick() calls so far, this one included
-  std::uint64_t now_ns = 0U;        //!< time passed to tick() [ns]
-  std::uint32_t nav_tick = 0U;      //!< NavState.Tick used (or answered) this iteration
-  bool nav_new = false;             //!< a new valid navigation sample arrived this iteration
-  bool answered = false;            //!< a ThrusterCmd answering nav_tick was sent (lock-step handshake)
-  bool stepped = false;             //!< the law ran this iteration; `output` is this iteration's
+  std::uint64_t iteration = 0U;  //!< tick() calls so far, this one included
+  std::uint64_t now_ns = 0U;     //!< time passed to tick() [ns]
+  std::uint32_t nav_tick = 0U;   //!< NavState.Tick used (or answered) this iteration
+  bool nav_new = false;          //!< a new valid navigation sample arrived this iteration
+  bool answered = false;         //!< a ThrusterCmd answering nav_tick was sent (lock-step handshake)
+  bool stepped = false;          //!< the law ran this iteration; `output` is this iteration's
   SupervisorState state = SupervisorState::kBoot;
   protocol::ThrusterReadiness readiness = protocol::ThrusterReadiness::kStandby;
   std::uint32_t status_flags = 0U;  //!< ControllerStatus.FaultFlags: core faults | supervisor reasons
@@ -67,14 +68,14 @@ struct NodeTelemetry {
 };
 
 struct ControllerNodeStats {
-  std::uint64_t iterations = 0U;       //!< tick() calls
-  std::uint64_t steps = 0U;            //!< law steps taken
-  std::uint64_t answers = 0U;          //!< new navigation samples answered with a ThrusterCmd
-  std::uint64_t resets = 0U;           //!< law resets (one per arming)
-  std::uint32_t status_sent = 0U;      //!< ControllerStatus frames handed to the port
-  hal::TxCounters tx{};                //!< sends that were dropped (queue full) or refused (link down)
-  std::uint32_t rx_unknown_id = 0U;    //!< frames that are none of ours (also in status rx summary)
-  std::uint32_t rx_drain_limit = 0U;   //!< iterations that stopped reading at kMaxFramesPerTick
+  std::uint64_t iterations = 0U;         //!< tick() calls
+  std::uint64_t steps = 0U;              //!< law steps taken
+  std::uint64_t answers = 0U;            //!< new navigation samples answered with a ThrusterCmd
+  std::uint64_t resets = 0U;             //!< law resets (one per arming)
+  std::uint32_t status_sent = 0U;        //!< ControllerStatus frames handed to the port
+  hal::TxCounters tx{};                  //!< sends that were dropped (queue full) or refused (link down)
+  std::uint32_t rx_unknown_id = 0U;      //!< frames that are none of ours (also in status rx summary)
+  std::uint32_t rx_drain_limit = 0U;     //!< iterations that stopped reading at kMaxFramesPerTick
   std::uint32_t esc_fault_changes = 0U;  //!< EscFeedback fault-mask changes handed to the law
 };
 
@@ -87,7 +88,9 @@ class ControllerNode {
   const NodeTelemetry& tick(std::uint64_t now_ns, const LoopTiming& timing);
 
   /// Send Standby zeros once (the loop's last act when it stops). O(1).
-  void sendStandby() { sendCommand(core::ThrusterVector::Zero(), last_answered_tick_, protocol::ThrusterReadiness::kStandby); }
+  void sendStandby() {
+    sendCommand(core::ThrusterVector::Zero(), last_answered_tick_, protocol::ThrusterReadiness::kStandby);
+  }
 
   [[nodiscard]] const NodeTelemetry& last() const { return telemetry_; }
   [[nodiscard]] const Supervisor& supervisor() const { return supervisor_; }
@@ -104,7 +107,8 @@ class ControllerNode {
 
  private:
   void drain(std::uint64_t now_ns);
-  void sendCommand(const core::ThrusterVector& command, std::uint32_t nav_tick, protocol::ThrusterReadiness r);
+  void sendCommand(const core::ThrusterVector& command, std::uint32_t nav_tick,
+                   protocol::ThrusterReadiness r);
   void sendStatus(const LoopTiming& timing);
 
   hal::CanPort* port_;

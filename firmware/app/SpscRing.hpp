@@ -37,8 +37,10 @@ template <typename T, std::size_t N>
 class SpscRing {
   static_assert(N >= 2U, "SpscRing: capacity must be at least 2");
   static_assert((N & (N - 1U)) == 0U, "SpscRing: capacity must be a power of two");
-  static_assert(std::is_trivially_copyable_v<T>, "SpscRing: T must be trivially copyable (copied by value, no destructor)");
-  static_assert(std::is_default_constructible_v<T>, "SpscRing: T must be default constructible (inline storage)");
+  static_assert(std::is_trivially_copyable_v<T>,
+                "SpscRing: T must be trivially copyable (copied by value, no destructor)");
+  static_assert(std::is_default_constructible_v<T>,
+                "SpscRing: T must be default constructible (inline storage)");
   static_assert(std::atomic<std::size_t>::is_always_lock_free, "SpscRing: needs lock-free size_t atomics");
 
  public:

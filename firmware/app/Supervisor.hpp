@@ -1,31 +1,34 @@
-// Supervisor.hpp — the firmware's safety state machine (SPEC §5): boot → disarmed → armed → fault. It decides,
-// once per loop tick and before the law step, whether the law may run and whether thruster commands may be
-// Engaged; in every other case the commands are zero and Readiness is Standby. Pure and OS-free: time, the
-// navigation status, the operator command and the last step's health are passed in; no heap, no exceptions,
-// O(1) per tick. The firmware loop (auv_fw, offline runner) owns the call order:
+// Supervisor.hpp — the firmware's safety state machine (SPEC §5): boot → disarmed → armed → fault. It
+// decides, once per loop tick and before the law step, whether the law may run and whether thruster commands
+// may be Engaged; in every other case the commands are zero and Readiness is Standby. Pure and OS-free: time,
+// the navigation status, the operator command and the last step's health are passed in; no heap, no
+// exceptions, O(1) per tick. The firmware loop (auv_fw, offline runner) owns the call order:
 //   read frames → Supervisor::update(input) → law step only if run_law → gateCommand() → write.
 //
 // Rules (every transition is taken on the tick its condition is observed):
 //   boot     → disarmed  after boot_fresh_samples consecutive ticks that delivered a new valid navigation
 //                        sample (a stale or invalid tick restarts the count; a tick without a new sample but
-//                        still within nav_timeout_ns neither counts nor resets). boot_fresh_samples = 0 leaves
-//                        boot on the first update(), whatever the navigation.
+//                        still within nav_timeout_ns neither counts nor resets). boot_fresh_samples = 0
+//                        leaves boot on the first update(), whatever the navigation.
 //   disarmed → armed     only on a NEW Arm command whose previous operator command was Disarm (an arm edge:
-//                        a switch left in Arm at power-up, or an Arm stream that outlived a fault, never arms),
-//                        and only while navigation is fresh and valid, the loop is not stalled and the last step
-//                        reported no fatal fault / non-finite output. Otherwise refused (counted); a refused Arm
-//                        needs Disarm → Arm again.
+//                        a switch left in Arm at power-up, or an Arm stream that outlived a fault, never
+//                        arms), and only while navigation is fresh and valid, the loop is not stalled and the
+//                        last step reported no fatal fault / non-finite output. Otherwise refused (counted);
+//                        a refused Arm needs Disarm → Arm again.
 //   armed    → disarmed  on a new Disarm command.
 //   armed    → fault     on navigation stale (age > nav_timeout_ns), fatal core fault, non-finite output or
 //                        a stalled loop (now − last step > stall_timeout_ns). An invalid navigation sample
-//                        (CRC fine, a value out of range: the fixed-point wire's NaN) is NOT a fault by itself:
-//                        it is rejected, reported in `conditions` and does not refresh the navigation age, so
-//                        the law goes on with the last valid sample and invalid navigation that persists
-//                        faults as stale after nav_timeout_ns (issue 4: "rejected and counted, tracking
-//                        continues"; SPEC §5: invalid navigation → zero thrust within a bounded time).
-//   any      → fault     on a new EStop command, the same tick. E-stop is not a separate state: it is fault with
+//                        (CRC fine, a value out of range: the fixed-point wire's NaN) is NOT a fault by
+//                        itself: it is rejected, reported in `conditions` and does not refresh the navigation
+//                        age, so the law goes on with the last valid sample and invalid navigation that
+//                        persists faults as stale after nav_timeout_ns (issue 4: "rejected and counted,
+//                        tracking continues"; SPEC §5: invalid navigation → zero thrust within a bounded
+//                        time).
+//   any      → fault     on a new EStop command, the same tick. E-stop is not a separate state: it is fault
+//   with
 //                        kReasonEStop latched, left like every fault (Disarm, then an Arm edge).
-//   fault    → disarmed  only on a new Disarm command (latched reasons are then cleared). A fault never clears
+//   fault    → disarmed  only on a new Disarm command (latched reasons are then cleared). A fault never
+//   clears
 //                        itself and never goes straight to armed. A configuration fault is permanent.
 // Conditions observed outside armed (stale navigation, stall, ...) do not change the state; they are reported
 // in `conditions` and block arming.
@@ -35,8 +38,9 @@
 //   e-stop frame              ≤ 1 tick period (the frame is read at the start of the next tick);
 //   navigation loss           ≤ nav_timeout_ns + 1 tick period (stale on the first tick with age > timeout;
 //                               defaults at 1 kHz: 20 ms + 1 ms);
-//   invalid navigation        ≤ nav_timeout_ns + 1 tick period after the last valid sample (as navigation loss);
-//   non-finite / fatal core   the core itself zeroes that step's commands (ControlCore safe_state); the
+//   invalid navigation        ≤ nav_timeout_ns + 1 tick period after the last valid sample (as navigation
+//   loss); non-finite / fatal core   the core itself zeroes that step's commands (ControlCore safe_state);
+//   the
 //                               supervisor latches fault on the next tick, so no later step is Engaged;
 //   stalled loop              the first tick after the loop resumes. A loop that is stuck sends nothing; the
 //                               ESCs' own command timeout must cover that interval (not this class's job).
@@ -73,17 +77,17 @@ struct SupervisorInput {
   /// last_step_ns before the first loop step completed: stall detection is off until then.
   static constexpr std::uint64_t kNoStepYet = std::numeric_limits<std::uint64_t>::max();
 
-  std::uint64_t now_ns = 0U;           //!< monotonic time of this tick [ns]
-  bool nav_fresh_valid = false;        //!< a new, valid navigation sample arrived this tick
+  std::uint64_t now_ns = 0U;             //!< monotonic time of this tick [ns]
+  bool nav_fresh_valid = false;          //!< a new, valid navigation sample arrived this tick
   std::uint64_t nav_age_ns = kNavNever;  //!< now − time of the newest valid navigation sample [ns]
   /// A navigation sample arrived this tick with invalid content (non-finite or out of range): reported and
   /// blocks arming and leaving boot, never a fault by itself (it does not refresh nav_age_ns, so persisting
   /// invalid navigation goes stale). Transport rejects (CRC, alive counter, length) do not set it.
   bool nav_invalid = false;
   protocol::OperatorCommand command = protocol::OperatorCommand::kDisarm;  //!< latest EStopArm command
-  bool command_new = false;            //!< a new EStopArm frame arrived this tick (only then is it acted on)
+  bool command_new = false;  //!< a new EStopArm frame arrived this tick (only then is it acted on)
   std::uint32_t last_step_faults = core::kFaultNone;  //!< core::FaultFlags of the last law step
-  bool last_step_output_finite = true;  //!< every command of the last law step was finite
+  bool last_step_output_finite = true;                //!< every command of the last law step was finite
   std::uint64_t last_step_ns = kNoStepYet;  //!< time the last loop iteration (read→step→write) completed [ns]
 };
 
@@ -102,8 +106,8 @@ struct SupervisorCounters {
 /// What the loop must do this tick.
 struct SupervisorDecision {
   SupervisorState state = SupervisorState::kBoot;
-  bool run_law = false;   //!< the law may step this tick (armed only)
-  bool engage = false;    //!< commands may be sent Engaged (armed only); otherwise zero + Standby
+  bool run_law = false;  //!< the law may step this tick (armed only)
+  bool engage = false;   //!< commands may be sent Engaged (armed only); otherwise zero + Standby
   protocol::ThrusterReadiness readiness = protocol::ThrusterReadiness::kStandby;
   std::uint32_t conditions = kReasonNone;     //!< SupervisorReason bits observed this tick
   std::uint32_t fault_reasons = kReasonNone;  //!< SupervisorReason bits latched by the current fault
@@ -123,7 +127,8 @@ class Supervisor {
   /// The command to send this tick: `command` when the decision engages, else exactly zero. Returns the
   /// Readiness to send with it. O(kMaxThrusters).
   static protocol::ThrusterReadiness gateCommand(const SupervisorDecision& decision,
-                                                 const core::ThrusterVector& command, core::ThrusterVector& out);
+                                                 const core::ThrusterVector& command,
+                                                 core::ThrusterVector& out);
 
   [[nodiscard]] SupervisorState state() const { return decision_.state; }
   [[nodiscard]] const SupervisorDecision& decision() const { return decision_; }
@@ -144,7 +149,8 @@ class Supervisor {
   SupervisorDecision decision_{};
   SupervisorCounters counters_{};
   std::uint32_t boot_fresh_count_ = 0U;
-  /// Last operator command received. Starts as kEStop so that the first Arm after power-up needs a Disarm first.
+  /// Last operator command received. Starts as kEStop so that the first Arm after power-up needs a Disarm
+  /// first.
   protocol::OperatorCommand previous_command_ = protocol::OperatorCommand::kEStop;
 };
 

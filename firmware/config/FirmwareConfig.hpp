@@ -9,9 +9,11 @@
 //   [loop]      timing = "free_running" | "lock_step" (opt "free_running")
 //               fifo_priority 0..99 (opt 80; 0 = no SCHED_FIFO), cpu −1..1023 (opt −1 = no pinning)
 //               lock_step_poll_s (0, 0.1] (opt 0.001): longest wait for a frame in lock-step [s]
-//   [safety]    nav_timeout_s, stall_timeout_s (0, 10] (opt 0.02, 0.005) [s]; boot_fresh_samples 0..10⁶ (opt 10)
-//               lock_step_nav_timeout_s, lock_step_stall_timeout_s (0, 60] (opt 0.5, 0.5) [s]: the same bounds
-//               in lock-step, where the peer (a simulator, possibly inside User-Mode Linux) sets the pace
+//   [safety]    nav_timeout_s, stall_timeout_s (0, 10] (opt 0.02, 0.005) [s]; boot_fresh_samples 0..10⁶ (opt
+//   10)
+//               lock_step_nav_timeout_s, lock_step_stall_timeout_s (0, 60] (opt 0.5, 0.5) [s]: the same
+//               bounds in lock-step, where the peer (a simulator, possibly inside User-Mode Linux) sets the
+//               pace
 //   [telemetry] every 1..10⁶ (opt 20): one CSV row per N answered samples (lock-step) or iterations;
 //               status_every 1..1000 (opt 10): ControllerStatus every N iterations
 // The loop period is the controller's dt_s; controller, trajectory and allocation dt_s must be equal.

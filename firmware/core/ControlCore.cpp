@@ -29,7 +29,8 @@ const CoreOutput& ControlCore::step(const Measurement& measurement, std::uint64_
   }
   output_.faults = output_.control.faults | output_.allocation.faults;
 
-  // Anti-windup (NnParams::adaptation_hold_shortfall): hold the weights next tick if the thrusters fell short.
+  // Anti-windup (NnParams::adaptation_hold_shortfall): hold the weights next tick if the thrusters fell
+  // short.
   const Scalar hold = params_.controller.adaptation_hold_shortfall;
   adaptation_hold_ = false;
   if (hold > 0.0) {

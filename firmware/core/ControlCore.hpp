@@ -27,13 +27,13 @@ struct CoreParams {
 
 /// Everything one tick produced: what goes on the bus (allocation.command) and the telemetry.
 struct CoreOutput {
-  std::uint64_t tick = 0U;                //!< tick this output answers
-  ReferenceSample reference{};            //!< ηd, η̇d, η̈d used this tick
-  ControllerOutput control{};             //!< τ requested, e, r, ‖Ŵ‖, ‖V̂‖
-  AllocationResult allocation{};          //!< thrust [N], command [-1, 1], achieved wrench
-  std::uint32_t faults = kFaultNone;      //!< union of controller and allocator FaultFlags
-  bool safe_state = false;                //!< true: commands forced to zero this tick (fault)
-  bool adaptation_held = false;           //!< true: the NN did not adapt this tick (anti-windup hold)
+  std::uint64_t tick = 0U;            //!< tick this output answers
+  ReferenceSample reference{};        //!< ηd, η̇d, η̈d used this tick
+  ControllerOutput control{};         //!< τ requested, e, r, ‖Ŵ‖, ‖V̂‖
+  AllocationResult allocation{};      //!< thrust [N], command [-1, 1], achieved wrench
+  std::uint32_t faults = kFaultNone;  //!< union of controller and allocator FaultFlags
+  bool safe_state = false;            //!< true: commands forced to zero this tick (fault)
+  bool adaptation_held = false;       //!< true: the NN did not adapt this tick (anti-windup hold)
 };
 
 class ControlCore {

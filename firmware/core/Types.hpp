@@ -9,8 +9,8 @@ namespace auv::core {
 
 using Scalar = double;  // Cortex-M7 (fpv5-d16) and every Linux target have double-precision FPUs.
 
-inline constexpr int kDof = 6;            //!< [x y z φ θ ψ] / [u v w p q r] / [X Y Z K M N]
-inline constexpr int kMaxThrusters = 8;   //!< compile-time capacity of the allocation stage
+inline constexpr int kDof = 6;           //!< [x y z φ θ ψ] / [u v w p q r] / [X Y Z K M N]
+inline constexpr int kMaxThrusters = 8;  //!< compile-time capacity of the allocation stage
 
 using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
 using Vector6 = Eigen::Matrix<Scalar, kDof, 1>;

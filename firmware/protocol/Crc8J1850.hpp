@@ -4,8 +4,9 @@
 // The bitwise definition (8 shifts per byte) builds a 256-byte table at compile time; the byte update is one
 // lookup (an 8-bit non-reflected CRC: update(r, b) = table[r ^ b]). The bitwise form cost ~1 µs per tick of
 // the 1 kHz loop (a 64-byte NavState and a 24-byte ThrusterCmd, each encoded and decoded; PlantBench); the
-// table costs 256 bytes of flash. Everything stays constexpr so tests can evaluate it at compile time. Incremental (init/update/finish) so the Data ID bytes and the frame
-// payload can be fed without building a joined buffer.
+// table costs 256 bytes of flash. Everything stays constexpr so tests can evaluate it at compile time.
+// Incremental (init/update/finish) so the Data ID bytes and the frame payload can be fed without building a
+// joined buffer.
 #pragma once
 
 #include <array>
@@ -24,7 +25,8 @@ inline constexpr std::uint8_t kCrc8J1850XorOut = 0xFFU;
   return kCrc8J1850Init;
 }
 
-/// Feed one byte into the register (MSB first, no reflection), bit by bit: the definition. O(1): 8 iterations.
+/// Feed one byte into the register (MSB first, no reflection), bit by bit: the definition. O(1): 8
+/// iterations.
 [[nodiscard]] constexpr std::uint8_t crc8J1850UpdateBitwise(std::uint8_t reg, std::uint8_t byte) {
   std::uint8_t r = static_cast<std::uint8_t>(reg ^ byte);
   for (int bit = 0; bit < 8; ++bit) {

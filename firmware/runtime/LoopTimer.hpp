@@ -11,7 +11,8 @@ namespace auv::runtime {
 class LoopTimer {
  public:
   /// First deadline = start_ns + period_ns. period_ns > 0.
-  LoopTimer(std::uint64_t start_ns, std::uint64_t period_ns) : period_ns_(period_ns), next_ns_(start_ns + period_ns) {}
+  LoopTimer(std::uint64_t start_ns, std::uint64_t period_ns)
+      : period_ns_(period_ns), next_ns_(start_ns + period_ns) {}
 
   /// The deadline to sleep until next [ns].
   [[nodiscard]] std::uint64_t deadline() const { return next_ns_; }

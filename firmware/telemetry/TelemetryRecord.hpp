@@ -13,19 +13,19 @@
 namespace auv::telemetry {
 
 struct TelemetryRecord {
-  std::uint64_t tick = 0U;          //!< see the file comment
-  std::uint8_t state = 0U;          //!< SupervisorState wire value
-  std::uint8_t readiness = 0U;      //!< ThrusterReadiness wire value
-  std::uint8_t saturated = 0U;      //!< 1: an allocation limit was active
-  std::uint32_t status_flags = 0U;  //!< ControllerStatus.FaultFlags
-  std::array<double, 6> eta_m{};    //!< measured η used [m, rad]
-  std::array<double, 6> nu_m{};     //!< measured ν used [m/s, rad/s]
-  std::array<double, 6> eta_d{};    //!< reference ηd [m, rad]
-  std::array<double, 6> tau{};      //!< requested wrench, body frame [N, N m]
-  std::array<double, 6> tau_ach{};  //!< achieved wrench B·f [N, N m]
+  std::uint64_t tick = 0U;                        //!< see the file comment
+  std::uint8_t state = 0U;                        //!< SupervisorState wire value
+  std::uint8_t readiness = 0U;                    //!< ThrusterReadiness wire value
+  std::uint8_t saturated = 0U;                    //!< 1: an allocation limit was active
+  std::uint32_t status_flags = 0U;                //!< ControllerStatus.FaultFlags
+  std::array<double, 6> eta_m{};                  //!< measured η used [m, rad]
+  std::array<double, 6> nu_m{};                   //!< measured ν used [m/s, rad/s]
+  std::array<double, 6> eta_d{};                  //!< reference ηd [m, rad]
+  std::array<double, 6> tau{};                    //!< requested wrench, body frame [N, N m]
+  std::array<double, 6> tau_ach{};                //!< achieved wrench B·f [N, N m]
   std::array<double, core::kMaxThrusters> cmd{};  //!< commands sent after gating [−1, 1]
-  double w_norm = 0.0;              //!< ‖Ŵ‖_F
-  double v_norm = 0.0;              //!< ‖V̂‖_F
+  double w_norm = 0.0;                            //!< ‖Ŵ‖_F
+  double v_norm = 0.0;                            //!< ‖V̂‖_F
 
   /// The selection rule of the file comment. O(1).
   [[nodiscard]] static bool selects(const app::NodeTelemetry& t, std::uint32_t every, bool lock_step) {

@@ -15,19 +15,19 @@ namespace auv::hal::linux_backend {
 
 struct RealtimeStepResult {
   bool ok = false;
-  int sys_errno = 0;                 //!< errno of the failing call; 0 when ok or not attempted
-  std::array<char, 192> message{};   //!< empty when ok; otherwise what happened and how to allow it
+  int sys_errno = 0;                //!< errno of the failing call; 0 when ok or not attempted
+  std::array<char, 192> message{};  //!< empty when ok; otherwise what happened and how to allow it
   [[nodiscard]] const char* text() const { return message.data(); }
 };
 
 struct RealtimeThreadOptions {
-  int fifo_priority = 80;      //!< SCHED_FIFO priority 1…99; 0 = do not ask for SCHED_FIFO
-  int cpu = -1;                //!< CPU to pin to; -1 = no affinity
+  int fifo_priority = 80;        //!< SCHED_FIFO priority 1…99; 0 = do not ask for SCHED_FIFO
+  int cpu = -1;                  //!< CPU to pin to; -1 = no affinity
   std::size_t stack_bytes = 0U;  //!< 0 = default stack; else at least PTHREAD_STACK_MIN
 };
 
 struct RealtimeThreadStart {
-  bool started = false;           //!< the thread runs (possibly without FIFO / affinity, see below)
+  bool started = false;  //!< the thread runs (possibly without FIFO / affinity, see below)
   pthread_t thread{};
   RealtimeStepResult creation;    //!< why it did not start, when started is false
   RealtimeStepResult scheduling;  //!< SCHED_FIFO at the requested priority, or why not
@@ -45,8 +45,8 @@ class RealtimeSetup {
   /// Start `entry(arg)` on a new thread with SCHED_FIFO at options.fifo_priority, pinned to
   /// options.cpu. When FIFO is not permitted the thread still starts at normal priority (scheduling.ok
   /// false, with a message); an unusable CPU starts it unpinned. Join it with joinThread().
-  [[nodiscard]] static RealtimeThreadStart startThread(const RealtimeThreadOptions& options, ThreadEntry entry,
-                                                       void* arg);
+  [[nodiscard]] static RealtimeThreadStart startThread(const RealtimeThreadOptions& options,
+                                                       ThreadEntry entry, void* arg);
 
   /// pthread_join; returns the thread's result through `result` when not null.
   [[nodiscard]] static RealtimeStepResult joinThread(pthread_t thread, void** result = nullptr);

@@ -73,7 +73,8 @@ std::uint64_t watchdogUsecFromEnvironment() {
                            static_cast<long>(::getpid()));
 }
 
-HeartbeatWatchdog::HeartbeatWatchdog(std::uint64_t watchdog_usec, std::uint64_t now_ns, std::uint64_t heartbeat)
+HeartbeatWatchdog::HeartbeatWatchdog(std::uint64_t watchdog_usec, std::uint64_t now_ns,
+                                     std::uint64_t heartbeat)
     : interval_ns_(watchdog_usec * 1000U / 2U), next_ns_(now_ns + interval_ns_), last_heartbeat_(heartbeat) {}
 
 bool HeartbeatWatchdog::ping(std::uint64_t now_ns, std::uint64_t heartbeat) {

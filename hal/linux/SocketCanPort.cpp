@@ -86,15 +86,24 @@ bool setOption(int fd, int level, int name, const T& value) {
 
 const char* toString(SocketCanOpenError error) {
   switch (error) {
-    case SocketCanOpenError::kNone: return "ok";
-    case SocketCanOpenError::kInvalidName: return "invalid interface name";
-    case SocketCanOpenError::kTooManyFilters: return "too many CAN filters";
-    case SocketCanOpenError::kNoCanSupport: return "kernel has no SocketCAN (AF_CAN/can-raw)";
-    case SocketCanOpenError::kNoSuchInterface: return "no such interface";
-    case SocketCanOpenError::kNotCanInterface: return "not a CAN interface";
-    case SocketCanOpenError::kInterfaceDown: return "interface is down";
-    case SocketCanOpenError::kSocketOption: return "setsockopt failed";
-    case SocketCanOpenError::kBind: return "bind failed";
+    case SocketCanOpenError::kNone:
+      return "ok";
+    case SocketCanOpenError::kInvalidName:
+      return "invalid interface name";
+    case SocketCanOpenError::kTooManyFilters:
+      return "too many CAN filters";
+    case SocketCanOpenError::kNoCanSupport:
+      return "kernel has no SocketCAN (AF_CAN/can-raw)";
+    case SocketCanOpenError::kNoSuchInterface:
+      return "no such interface";
+    case SocketCanOpenError::kNotCanInterface:
+      return "not a CAN interface";
+    case SocketCanOpenError::kInterfaceDown:
+      return "interface is down";
+    case SocketCanOpenError::kSocketOption:
+      return "setsockopt failed";
+    case SocketCanOpenError::kBind:
+      return "bind failed";
   }
   return "unknown";
 }
@@ -115,7 +124,9 @@ SocketCanPort::SocketCanPort(const SocketCanConfig& config)
   std::copy_n(config.filters.begin(), filter_count_, filters_.begin());
 }
 
-SocketCanPort::~SocketCanPort() { closeSocket(); }
+SocketCanPort::~SocketCanPort() {
+  closeSocket();
+}
 
 SocketCanOpenResult SocketCanPort::open() {
   wanted_open_ = true;
@@ -225,7 +236,7 @@ SocketCanOpenResult SocketCanPort::openSocket() {
   last_drop_count_ = 0U;
   last_timestamp_ns_ = 0U;
   status_.link_up = true;
-  status_.bus_off = false;        // unknown after (re)open: the controller reports again when it changes
+  status_.bus_off = false;  // unknown after (re)open: the controller reports again when it changes
   status_.error_passive = false;
   diagnostics_.fd_enabled = fd_enabled;
   return {};
@@ -316,8 +327,8 @@ IoResult SocketCanPort::receive(CanFrame& frame) {
       if (c->cmsg_type == SCM_TIMESTAMPNS) {
         timespec ts{};
         std::memcpy(&ts, CMSG_DATA(c), sizeof(ts));
-        arrival_real_ns = static_cast<std::uint64_t>(ts.tv_sec) * kNsPerSecond +
-                          static_cast<std::uint64_t>(ts.tv_nsec);
+        arrival_real_ns =
+            static_cast<std::uint64_t>(ts.tv_sec) * kNsPerSecond + static_cast<std::uint64_t>(ts.tv_nsec);
       } else if (c->cmsg_type == SO_RXQ_OVFL) {
         std::uint32_t drops = 0U;
         std::memcpy(&drops, CMSG_DATA(c), sizeof(drops));

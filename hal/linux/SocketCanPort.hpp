@@ -90,9 +90,9 @@ class SocketCanPort final : public CanPort {
 
   int fd_ = -1;
   int ifindex_ = 0;
-  bool wanted_open_ = false;    //!< open() was called and close() was not: poll() may reconnect
-  bool ever_opened_ = false;    //!< a later successful open counts as a reconnect
-  bool attempted_ = false;      //!< last_attempt_ns_ is valid
+  bool wanted_open_ = false;  //!< open() was called and close() was not: poll() may reconnect
+  bool ever_opened_ = false;  //!< a later successful open counts as a reconnect
+  bool attempted_ = false;    //!< last_attempt_ns_ is valid
   std::uint64_t last_attempt_ns_ = 0U;
   std::uint32_t last_drop_count_ = 0U;  //!< SO_RXQ_OVFL value last seen
   bool offset_valid_ = false;

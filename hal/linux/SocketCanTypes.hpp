@@ -27,10 +27,10 @@ struct CanIdFilter {
 };
 
 struct SocketCanConfig {
-  std::string_view interface_name;  //!< e.g. "can0", "vcan0"; copied by the SocketCanPort constructor
+  std::string_view interface_name;       //!< e.g. "can0", "vcan0"; copied by the SocketCanPort constructor
   std::span<const CanIdFilter> filters;  //!< copied; empty = receive every data frame
-  bool enable_fd = true;            //!< use CAN FD when the interface MTU is CANFD_MTU (72)
-  bool receive_error_frames = true; //!< subscribe to bus-off / controller / protocol error frames
+  bool enable_fd = true;                 //!< use CAN FD when the interface MTU is CANFD_MTU (72)
+  bool receive_error_frames = true;      //!< subscribe to bus-off / controller / protocol error frames
   std::uint64_t reconnect_interval_ns = kDefaultReconnectIntervalNs;
   std::uint32_t rx_buffer_bytes = 0U;  //!< SO_RCVBUF; 0 = kernel default
   /// SO_SNDBUF; 0 = kernel default. A small send buffer bounds how many frames can wait in the kernel
@@ -40,14 +40,14 @@ struct SocketCanConfig {
 
 enum class SocketCanOpenError : std::uint8_t {
   kNone = 0,
-  kInvalidName,        //!< empty or longer than 15 characters
-  kTooManyFilters,     //!< more than kMaxCanFilters
-  kNoCanSupport,       //!< socket(PF_CAN) refused: the kernel has no CAN (EAFNOSUPPORT) or can-raw
-  kNoSuchInterface,    //!< no interface with that name
-  kNotCanInterface,    //!< the interface exists but its MTU is neither CAN_MTU nor CANFD_MTU
-  kInterfaceDown,      //!< exists but is administratively down (IFF_UP clear)
-  kSocketOption,       //!< a setsockopt failed (see sys_errno)
-  kBind,               //!< bind() failed (see sys_errno)
+  kInvalidName,      //!< empty or longer than 15 characters
+  kTooManyFilters,   //!< more than kMaxCanFilters
+  kNoCanSupport,     //!< socket(PF_CAN) refused: the kernel has no CAN (EAFNOSUPPORT) or can-raw
+  kNoSuchInterface,  //!< no interface with that name
+  kNotCanInterface,  //!< the interface exists but its MTU is neither CAN_MTU nor CANFD_MTU
+  kInterfaceDown,    //!< exists but is administratively down (IFF_UP clear)
+  kSocketOption,     //!< a setsockopt failed (see sys_errno)
+  kBind,             //!< bind() failed (see sys_errno)
 };
 
 struct SocketCanOpenResult {
@@ -61,12 +61,14 @@ struct SocketCanOpenResult {
 
 /// Counters beyond hal::CanPortStatus, for diagnostics and tests.
 struct SocketCanDiagnostics {
-  std::uint32_t tx_invalid = 0U;          //!< frames refused before the kernel (bad length / id, FD on a classic port)
-  std::uint32_t rx_ignored = 0U;          //!< RTR or malformed reads discarded
-  std::uint32_t rx_socket_drops = 0U;     //!< frames the kernel dropped because our receive queue was full
-  std::uint32_t reconnect_attempts = 0U;  //!< re-open attempts (successful ones are CanPortStatus::reconnects)
-  int last_errno = 0;                     //!< errno of the last failed system call
-  bool fd_enabled = false;                //!< CAN FD frames can be sent and received
+  std::uint32_t tx_invalid =
+      0U;  //!< frames refused before the kernel (bad length / id, FD on a classic port)
+  std::uint32_t rx_ignored = 0U;       //!< RTR or malformed reads discarded
+  std::uint32_t rx_socket_drops = 0U;  //!< frames the kernel dropped because our receive queue was full
+  std::uint32_t reconnect_attempts =
+      0U;                   //!< re-open attempts (successful ones are CanPortStatus::reconnects)
+  int last_errno = 0;       //!< errno of the last failed system call
+  bool fd_enabled = false;  //!< CAN FD frames can be sent and received
 };
 
 }  // namespace auv::hal::linux_backend

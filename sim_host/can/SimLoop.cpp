@@ -9,7 +9,8 @@ namespace auv::sim {
 
 namespace {
 constexpr std::uint64_t kPeerPollNs = 10'000'000U;  //!< longest single wait while looking for the peer [ns]
-constexpr int kMaxStartDrains = 1024;  //!< bound of the start-up drain (× SimNode::kMaxFramesPerReceive frames)
+constexpr int kMaxStartDrains =
+    1024;  //!< bound of the start-up drain (× SimNode::kMaxFramesPerReceive frames)
 
 void line(std::string& out, const char* key, std::uint64_t v) {
   out += key;
@@ -33,7 +34,9 @@ void line(std::string& out, const char* key, double v) {
 }
 }  // namespace
 
-const char* simModeName(SimMode mode) { return mode == SimMode::kLockStep ? "lockstep" : "realtime"; }
+const char* simModeName(SimMode mode) {
+  return mode == SimMode::kLockStep ? "lockstep" : "realtime";
+}
 
 const char* simLoopEndName(SimLoopEnd end) {
   switch (end) {
@@ -77,7 +80,8 @@ std::string formatSummary(const SimLoopSummary& s) {
   return o;
 }
 
-SimLoop::SimLoop(SimNode& sim, hal::Clock& clock, BusWaiter& waiter, PlantCsv* csv, const SimLoopOptions& options)
+SimLoop::SimLoop(SimNode& sim, hal::Clock& clock, BusWaiter& waiter, PlantCsv* csv,
+                 const SimLoopOptions& options)
     : sim_(&sim), clock_(&clock), waiter_(&waiter), csv_(csv), options_(options) {}
 
 SimLoopEnd SimLoop::run(const std::atomic<bool>& stop) {

@@ -41,24 +41,24 @@ enum class SimLoopEnd : std::uint8_t {
 
 struct SimLoopOptions {
   SimMode mode = SimMode::kLockStep;
-  std::uint64_t ticks = 0U;                          //!< run length [ticks]
-  std::uint64_t answer_timeout_ns = 100'000'000U;    //!< lock-step: resend NavState after this [ns] (100 ms)
-  std::uint64_t give_up_ns = 5'000'000'000U;         //!< lock-step: end after this long without an answer [ns]
-  std::uint64_t peer_wait_ns = 5'000'000'000U;       //!< wait for the controller before tick 0 [ns]; 0 = don't
+  std::uint64_t ticks = 0U;                        //!< run length [ticks]
+  std::uint64_t answer_timeout_ns = 100'000'000U;  //!< lock-step: resend NavState after this [ns] (100 ms)
+  std::uint64_t give_up_ns = 5'000'000'000U;       //!< lock-step: end after this long without an answer [ns]
+  std::uint64_t peer_wait_ns = 5'000'000'000U;     //!< wait for the controller before tick 0 [ns]; 0 = don't
 };
 
 /// What auv_sim reports (its summary file, `key=value` per line; keys in formatSummary).
 struct SimLoopSummary {
   SimMode mode = SimMode::kLockStep;
   SimLoopEnd end = SimLoopEnd::kCompleted;
-  std::uint64_t ticks = 0U;        //!< ticks simulated (integrated)
-  std::uint64_t resends = 0U;      //!< NavState resends after an answer timeout
-  std::uint64_t late_ticks = 0U;   //!< real time: deadlines already past on wake-up
-  protocol::RxCounters cmd{};      //!< ThrusterCmd receive counters
+  std::uint64_t ticks = 0U;       //!< ticks simulated (integrated)
+  std::uint64_t resends = 0U;     //!< NavState resends after an answer timeout
+  std::uint64_t late_ticks = 0U;  //!< real time: deadlines already past on wake-up
+  protocol::RxCounters cmd{};     //!< ThrusterCmd receive counters
   SimNodeStats node{};
   std::uint32_t operator_frames = 0U;
   std::uint64_t plant_rows = 0U;
-  double wall_s = 0.0;             //!< wall-clock duration of the run (tick 0 to end) [s]
+  double wall_s = 0.0;  //!< wall-clock duration of the run (tick 0 to end) [s]
 };
 
 /// The summary file's text: one `key=value` per line. Contract keys: ticks, resends, cmd_accepted,

@@ -33,24 +33,32 @@ std::string metricsMarkdown(const Scenario& sc, const std::vector<NamedRun>& run
   if (!sc.description.empty()) {
     s += sc.description + "\n\n";
   }
-  s += "Simulated " + fmt("f0", sc.duration_s) + " s at 1 kHz; metrics after the first " + fmt("f0", sc.transient_s) + " s (transient).\n\n";
+  s += "Simulated " + fmt("f0", sc.duration_s) + " s at 1 kHz; metrics after the first " +
+       fmt("f0", sc.transient_s) + " s (transient).\n\n";
   s += "| metric |";
-  for (const NamedRun& r : runs) s += std::string(" ") + controllerName(r.kind) + " |";
+  for (const NamedRun& r : runs)
+    s += std::string(" ") + controllerName(r.kind) + " |";
   const NamedRun* nn = nullptr;
   const NamedRun* pd = nullptr;
   for (const NamedRun& r : runs) {
-    if (r.kind == ControllerKind::kNn) nn = &r;
-    if (r.kind == ControllerKind::kPd) pd = &r;
+    if (r.kind == ControllerKind::kNn)
+      nn = &r;
+    if (r.kind == ControllerKind::kPd)
+      pd = &r;
   }
   const bool ratio = nn != nullptr && pd != nullptr;
-  if (ratio) s += " nn/pd |";
+  if (ratio)
+    s += " nn/pd |";
   s += "\n|---|";
-  for (std::size_t i = 0; i < runs.size(); ++i) s += "---|";
-  if (ratio) s += "---|";
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    s += "---|";
+  if (ratio)
+    s += "---|";
   s += "\n";
   const auto row = [&](const std::string& name, auto get, const char* f, bool with_ratio) {
     s += "| " + name + " |";
-    for (const NamedRun& r : runs) s += " " + fmt(f, get(r.result.metrics)) + " |";
+    for (const NamedRun& r : runs)
+      s += " " + fmt(f, get(r.result.metrics)) + " |";
     if (ratio) {
       const double d = get(pd->result.metrics);
       s += with_ratio && d > 0.0 ? " " + fmt("f3", get(nn->result.metrics) / d) + " |" : " |";
@@ -58,26 +66,41 @@ std::string metricsMarkdown(const Scenario& sc, const std::vector<NamedRun>& run
     s += "\n";
   };
   for (std::size_t k = 0; k < 6; ++k) {
-    row(std::string("RMS e ") + kDof[k], [k](const RunMetrics& m) { return m.rms[k]; }, "e3", true);
+    row(
+        std::string("RMS e ") + kDof[k], [k](const RunMetrics& m) { return m.rms[k]; }, "e3", true);
   }
   for (std::size_t k = 0; k < 6; ++k) {
-    row(std::string("max |e| ") + kDof[k], [k](const RunMetrics& m) { return m.max_abs[k]; }, "e3", true);
+    row(
+        std::string("max |e| ") + kDof[k], [k](const RunMetrics& m) { return m.max_abs[k]; }, "e3", true);
   }
-  row("thrust effort RMS ‖f‖ [N]", [](const RunMetrics& m) { return m.effort_rms_n; }, "f1", true);
-  row("max |τ_i| requested [N, N m]", [](const RunMetrics& m) { return m.max_abs_tau; }, "f1", true);
-  row("time in saturation [%]", [](const RunMetrics& m) { return 100.0 * m.saturation_fraction; }, "f2", false);
-  row("‖Ŵ‖_F at end", [](const RunMetrics& m) { return m.w_norm_end; }, "f2", false);
-  row("‖V̂‖_F at end", [](const RunMetrics& m) { return m.v_norm_end; }, "f2", false);
-  row("max ‖Ẑ‖_F, 1st half", [](const RunMetrics& m) { return m.z_norm_max_first; }, "f2", false);
-  row("max ‖Ẑ‖_F, 2nd half", [](const RunMetrics& m) { return m.z_norm_max_second; }, "f2", false);
-  row("fault (safe-state) ticks", [](const RunMetrics& m) { return static_cast<double>(m.fault_ticks); }, "f0", false);
+  row(
+      "thrust effort RMS ‖f‖ [N]", [](const RunMetrics& m) { return m.effort_rms_n; }, "f1", true);
+  row(
+      "max |τ_i| requested [N, N m]", [](const RunMetrics& m) { return m.max_abs_tau; }, "f1", true);
+  row(
+      "time in saturation [%]", [](const RunMetrics& m) { return 100.0 * m.saturation_fraction; }, "f2",
+      false);
+  row(
+      "‖Ŵ‖_F at end", [](const RunMetrics& m) { return m.w_norm_end; }, "f2", false);
+  row(
+      "‖V̂‖_F at end", [](const RunMetrics& m) { return m.v_norm_end; }, "f2", false);
+  row(
+      "max ‖Ẑ‖_F, 1st half", [](const RunMetrics& m) { return m.z_norm_max_first; }, "f2", false);
+  row(
+      "max ‖Ẑ‖_F, 2nd half", [](const RunMetrics& m) { return m.z_norm_max_second; }, "f2", false);
+  row(
+      "fault (safe-state) ticks", [](const RunMetrics& m) { return static_cast<double>(m.fault_ticks); },
+      "f0", false);
   s += "| real-time factor |";
-  for (const NamedRun& r : runs) s += " " + fmt("x0", r.result.realtime_factor) + " |";
-  if (ratio) s += " |";
+  for (const NamedRun& r : runs)
+    s += " " + fmt("x0", r.result.realtime_factor) + " |";
+  if (ratio)
+    s += " |";
   s += "\n\n";
   s += "RMS of the error over the first and second half of the window (drift check), per DOF:\n\n";
   s += "| controller | half |";
-  for (const char* d : kDof) s += std::string(" ") + d + " |";
+  for (const char* d : kDof)
+    s += std::string(" ") + d + " |";
   s += "\n|---|---|---|---|---|---|---|---|\n";
   for (const NamedRun& r : runs) {
     for (int h = 0; h < 2; ++h) {

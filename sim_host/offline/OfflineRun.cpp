@@ -40,9 +40,8 @@ OfflineRunResult runOffline(const Scenario& scenario, ControllerKind kind, const
 
 OfflineRunResult runOffline(const Scenario& scenario, ControllerKind kind, const OfflineOutputs& out) {
   OfflineRunResult result;
-  const std::unique_ptr<PlantModel> plant = scenario.vehicle == VehicleKind::kNpsAuv
-                                                ? makeNpsAuvPlant(scenario.variant)
-                                                : makeBlueRov2HeavyPlant();
+  const std::unique_ptr<PlantModel> plant =
+      scenario.vehicle == VehicleKind::kNpsAuv ? makeNpsAuvPlant(scenario.variant) : makeBlueRov2HeavyPlant();
   hal::InProcessBus bus;
   hal::InProcessPort fw_port;
   hal::InProcessPort sim_port;
@@ -65,7 +64,8 @@ OfflineRunResult runOffline(const Scenario& scenario, ControllerKind kind, const
     }
     law = std::move(ct);
   } else {
-    params.controller.mode = kind == ControllerKind::kNn ? core::ControllerMode::kNn : core::ControllerMode::kPd;
+    params.controller.mode =
+        kind == ControllerKind::kNn ? core::ControllerMode::kNn : core::ControllerMode::kPd;
     auto core_law = std::make_unique<app::CoreControlLaw>();
     if (!core_law->init(params, scenario.firmware.initial_eta)) {
       result.error = "thruster layout rejected by the allocator";
@@ -84,7 +84,8 @@ OfflineRunResult runOffline(const Scenario& scenario, ControllerKind kind, const
   }
   std::unique_ptr<telemetry::TelemetryCsv> fw_csv;
   if (!out.fw_csv.empty()) {
-    fw_csv = std::make_unique<telemetry::TelemetryCsv>(out.fw_csv, n, dt, scenario.firmware.telemetry_every, true);
+    fw_csv =
+        std::make_unique<telemetry::TelemetryCsv>(out.fw_csv, n, dt, scenario.firmware.telemetry_every, true);
     if (!fw_csv->ok()) {
       result.error = "cannot write " + out.fw_csv;
       return result;
@@ -114,8 +115,9 @@ OfflineRunResult runOffline(const Scenario& scenario, ControllerKind kind, const
       ++result.law_steps;
       result.first_step_tick = std::min(result.first_step_tick, k);
     } else if (result.first_step_tick == OfflineRunResult::kNever) {
-      result.max_abs_cmd_before_arm = std::max({result.max_abs_cmd_before_arm, tel.command.cwiseAbs().maxCoeff(),
-                                                sim.lastCommand().cwiseAbs().maxCoeff()});
+      result.max_abs_cmd_before_arm =
+          std::max({result.max_abs_cmd_before_arm, tel.command.cwiseAbs().maxCoeff(),
+                    sim.lastCommand().cwiseAbs().maxCoeff()});
     }
   }
   const auto stop = std::chrono::steady_clock::now();

@@ -28,15 +28,15 @@ struct OfflineRunResult {
   static constexpr std::uint64_t kNever = std::numeric_limits<std::uint64_t>::max();
 
   bool ok = false;
-  std::string error;            //!< why it did not run
+  std::string error;  //!< why it did not run
   RunMetrics metrics{};
-  double wall_s = 0.0;          //!< wall-clock time of the loop [s]
-  double realtime_factor = 0.0; //!< simulated seconds per wall-clock second
+  double wall_s = 0.0;           //!< wall-clock time of the loop [s]
+  double realtime_factor = 0.0;  //!< simulated seconds per wall-clock second
   std::uint64_t ticks = 0U;
-  std::uint32_t nav_rejects = 0U;  //!< NavState frames the controller rejected (must be 0 offline)
-  std::uint32_t cmd_rejects = 0U;  //!< ThrusterCmd frames the simulator rejected (must be 0 offline)
-  std::uint64_t unanswered_ticks = 0U;  //!< ticks whose NavState got no ThrusterCmd (must be 0 offline)
-  std::uint64_t law_steps = 0U;         //!< ticks the law stepped
+  std::uint32_t nav_rejects = 0U;          //!< NavState frames the controller rejected (must be 0 offline)
+  std::uint32_t cmd_rejects = 0U;          //!< ThrusterCmd frames the simulator rejected (must be 0 offline)
+  std::uint64_t unanswered_ticks = 0U;     //!< ticks whose NavState got no ThrusterCmd (must be 0 offline)
+  std::uint64_t law_steps = 0U;            //!< ticks the law stepped
   std::uint64_t first_step_tick = kNever;  //!< first tick the law stepped (the arm tick), kNever if none
   /// max |command| sent by the node or applied by the plant before first_step_tick [-1, 1]
   double max_abs_cmd_before_arm = 0.0;
@@ -60,8 +60,10 @@ OfflineTick offlineTick(hal::InProcessBus& bus, SimNode& sim, app::ControllerNod
                         std::uint64_t now_ns);
 
 /// Runs `kind` on `scenario` and writes the outputs that have a path.
-[[nodiscard]] OfflineRunResult runOffline(const Scenario& scenario, ControllerKind kind, const OfflineOutputs& out);
+[[nodiscard]] OfflineRunResult runOffline(const Scenario& scenario, ControllerKind kind,
+                                          const OfflineOutputs& out);
 /// Same, writing only the combined CSV (csv_path may be empty).
-[[nodiscard]] OfflineRunResult runOffline(const Scenario& scenario, ControllerKind kind, const std::string& csv_path);
+[[nodiscard]] OfflineRunResult runOffline(const Scenario& scenario, ControllerKind kind,
+                                          const std::string& csv_path);
 
 }  // namespace auv::sim

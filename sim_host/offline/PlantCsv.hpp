@@ -30,8 +30,8 @@ class PlantCsv {
   [[nodiscard]] bool ok() const { return !failed_; }
 
   /// Tick k after it was integrated (see the file comment). Writes a row when k % every == 0. O(n).
-  void add(std::uint64_t tick, const core::Vector6& eta, const core::Vector6& nu, const core::ThrusterVector& thrust_n,
-           const core::ThrusterVector& command);
+  void add(std::uint64_t tick, const core::Vector6& eta, const core::Vector6& nu,
+           const core::ThrusterVector& thrust_n, const core::ThrusterVector& command);
 
   /// Flush and close; returns ok(). Idempotent.
   bool close();

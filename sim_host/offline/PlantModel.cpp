@@ -41,7 +41,11 @@ class BlueRovPlant final : public PlantModel {
 
 }  // namespace
 
-std::unique_ptr<PlantModel> makeNpsAuvPlant(NpsVariant variant) { return std::make_unique<NpsAuvPlant>(variant); }
-std::unique_ptr<PlantModel> makeBlueRov2HeavyPlant() { return std::make_unique<BlueRovPlant>(); }
+std::unique_ptr<PlantModel> makeNpsAuvPlant(NpsVariant variant) {
+  return std::make_unique<NpsAuvPlant>(variant);
+}
+std::unique_ptr<PlantModel> makeBlueRov2HeavyPlant() {
+  return std::make_unique<BlueRovPlant>();
+}
 
 }  // namespace auv::sim

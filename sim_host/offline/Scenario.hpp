@@ -21,8 +21,8 @@
 #include <vector>
 
 #include "config/ConfigError.hpp"
-#include "config/Loaded.hpp"
 #include "config/FirmwareConfig.hpp"
+#include "config/Loaded.hpp"
 #include "config/ThrusterConfig.hpp"
 #include "core/ControlCore.hpp"
 #include "sim_host/env/OceanCurrent.hpp"
@@ -40,13 +40,13 @@ enum class ControllerKind : std::uint8_t {
 [[nodiscard]] const char* controllerName(ControllerKind kind);
 
 struct Scenario {
-  std::string file;         //!< the scenario file itself
-  std::string name;         //!< short name, used for output folders
+  std::string file;  //!< the scenario file itself
+  std::string name;  //!< short name, used for output folders
   std::string description;
   VehicleKind vehicle = VehicleKind::kNpsAuv;
   NpsVariant variant = NpsVariant::kCorrected;  //!< NPS AUV only
-  double duration_s = 0.0;     //!< simulated time [s]
-  double transient_s = 0.0;    //!< metrics ignore t < transient_s [s]
+  double duration_s = 0.0;                      //!< simulated time [s]
+  double transient_s = 0.0;                     //!< metrics ignore t < transient_s [s]
   std::vector<ControllerKind> controllers;
 
   std::string firmware_file;          //!< resolved path of [scenario] firmware
@@ -56,19 +56,19 @@ struct Scenario {
   std::string thrusters_file;                //!< resolved path of [scenario] thrusters: the PLANT's thrusters
   config::ThrusterConfig plant_thrusters{};  //!< true geometry and limits (B and the ESC bank of SimNode)
 
-  int plant_substeps = 1;                               //!< RK4 steps per control period
-  core::Vector6 initial_eta = core::Vector6::Zero();    //!< [m, rad]
-  core::Vector6 initial_nu = core::Vector6::Zero();     //!< [m/s, rad/s]
+  int plant_substeps = 1;                             //!< RK4 steps per control period
+  core::Vector6 initial_eta = core::Vector6::Zero();  //!< [m, rad]
+  core::Vector6 initial_nu = core::Vector6::Zero();   //!< [m/s, rad/s]
   ThrusterDynamics thruster_dynamics = ThrusterDynamics::kFirstOrder;
   double thruster_time_constant_s = 0.1;
   double command_timeout_s = 0.1;
   bool current_enabled = false;
   OceanCurrentParams current{};
   SensorNoiseParams noise{};
-  double csv_period_s = 0.02;   //!< one combined-CSV row every csv_period_s [s]
+  double csv_period_s = 0.02;  //!< one combined-CSV row every csv_period_s [s]
 
-  int esc_fault_thruster = -1;   //!< thruster that fails at esc_fault_at_s; −1 = none
-  double esc_fault_at_s = 0.0;   //!< [s]
+  int esc_fault_thruster = -1;  //!< thruster that fails at esc_fault_at_s; −1 = none
+  double esc_fault_at_s = 0.0;  //!< [s]
 
   bool operator_enabled = true;  //!< the simulator plays the operator console (EStopArm Disarm, then Arm)
   double arm_at_s = 0.05;        //!< time of the Arm frame [s]

@@ -38,8 +38,8 @@ SimNode::SimNode(const Scenario& scenario, const PlantModel& plant, hal::CanPort
   ocean_.init(scenario.current);
   noise_.init(scenario.noise);
   const SensorNoiseParams& n = scenario.noise;
-  noise_enabled_ = !(n.eta_sigma.isZero(0.0) && n.eta_bias.isZero(0.0) && n.nu_sigma.isZero(0.0) &&
-                     n.nu_bias.isZero(0.0));
+  noise_enabled_ =
+      !(n.eta_sigma.isZero(0.0) && n.eta_bias.isZero(0.0) && n.nu_sigma.isZero(0.0) && n.nu_bias.isZero(0.0));
 }
 
 std::uint64_t SimNode::nsOf(std::uint64_t tick) const {
@@ -51,7 +51,8 @@ void SimNode::sendEscFeedback(std::uint64_t tick) {
   msg.thrust_N = bank_.thrusts();
   msg.fault_mask = escFaulted(tick) ? static_cast<std::uint8_t>(1U << esc_fault_index_) : std::uint8_t{0U};
   hal::CanFrame frame{};
-  if (protocol::EscFeedbackCodec::encode(msg, esc_counter_.next(), frame) == protocol::EncodeStatus::kNonFinite) {
+  if (protocol::EscFeedbackCodec::encode(msg, esc_counter_.next(), frame) ==
+      protocol::EncodeStatus::kNonFinite) {
     return;
   }
   ++stats_.esc_feedback_sent;
@@ -60,7 +61,8 @@ void SimNode::sendEscFeedback(std::uint64_t tick) {
 
 void SimNode::publish(std::uint64_t tick) {
   operator_.publish(tick, *port_, stats_.tx);
-  // Every kEscFeedbackEvery ticks, and at once on the tick a thruster fails (an ESC reports a fault on change).
+  // Every kEscFeedbackEvery ticks, and at once on the tick a thruster fails (an ESC reports a fault on
+  // change).
   if (tick % kEscFeedbackEvery == 0U || (esc_fault_index_ >= 0 && tick == esc_fault_tick_)) {
     sendEscFeedback(tick);
   }
@@ -80,7 +82,8 @@ void SimNode::publish(std::uint64_t tick) {
   nav_msg_.tick = static_cast<std::uint32_t>(tick);
   have_nav_ = false;
   hal::CanFrame frame{};
-  if (protocol::NavStateCodec::encode(nav_msg_, nav_counter_.next(), frame) == protocol::EncodeStatus::kNonFinite) {
+  if (protocol::NavStateCodec::encode(nav_msg_, nav_counter_.next(), frame) ==
+      protocol::EncodeStatus::kNonFinite) {
     return;  // a diverged plant publishes nothing; the controller goes stale and stops the thrusters
   }
   have_nav_ = true;
@@ -93,7 +96,8 @@ bool SimNode::republish() {
     return false;
   }
   hal::CanFrame frame{};
-  if (protocol::NavStateCodec::encode(nav_msg_, nav_counter_.next(), frame) == protocol::EncodeStatus::kNonFinite) {
+  if (protocol::NavStateCodec::encode(nav_msg_, nav_counter_.next(), frame) ==
+      protocol::EncodeStatus::kNonFinite) {
     return false;
   }
   ++stats_.nav_sent;

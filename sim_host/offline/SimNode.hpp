@@ -39,10 +39,10 @@ struct SimNodeStats {
   std::uint64_t ignored_commands = 0U;  //!< valid ThrusterCmd frames not applied (other tick, or a duplicate)
   std::uint64_t nav_sent = 0U;          //!< NavState frames handed to the port (resends included)
   std::uint64_t nav_resends = 0U;       //!< republish() calls that sent a frame
-  std::uint64_t esc_feedback_sent = 0U; //!< EscFeedback frames handed to the port
-  std::uint64_t status_frames = 0U;     //!< ControllerStatus frames seen (not decoded: the plant ignores them)
-  hal::TxCounters tx{};                 //!< sends that were dropped (queue full) or refused (port down)
-  std::uint32_t rx_unknown_id = 0U;     //!< frames that are neither ThrusterCmd nor ControllerStatus
+  std::uint64_t esc_feedback_sent = 0U;  //!< EscFeedback frames handed to the port
+  std::uint64_t status_frames = 0U;  //!< ControllerStatus frames seen (not decoded: the plant ignores them)
+  hal::TxCounters tx{};              //!< sends that were dropped (queue full) or refused (port down)
+  std::uint32_t rx_unknown_id = 0U;  //!< frames that are neither ThrusterCmd nor ControllerStatus
 };
 
 class SimNode {
@@ -77,7 +77,7 @@ class SimNode {
   [[nodiscard]] const core::Vector6& eta() const { return eta_; }
   [[nodiscard]] const core::Vector6& nu() const { return nu_; }
   [[nodiscard]] const core::ThrusterVector& thrusts() const { return bank_.thrusts(); }
-  [[nodiscard]] const core::Vector6& appliedWrench() const { return tau_; }   //!< last substep's B·f [N, N m]
+  [[nodiscard]] const core::Vector6& appliedWrench() const { return tau_; }  //!< last substep's B·f [N, N m]
   /// The command the ESC models were last given (zeros for Standby) [-1, 1].
   [[nodiscard]] const core::ThrusterVector& lastCommand() const { return command_; }
   [[nodiscard]] const CurrentSample& current() const { return current_; }
@@ -113,13 +113,15 @@ class SimNode {
   protocol::RxChannel<protocol::ThrusterCmdCodec> cmd_rx_;
   protocol::AliveCounter nav_counter_{};
   protocol::AliveCounter esc_counter_{};
-  int esc_fault_index_ = -1;            //!< scenario [esc_fault]: this thruster is dead from esc_fault_tick_ on
+  int esc_fault_index_ = -1;  //!< scenario [esc_fault]: this thruster is dead from esc_fault_tick_ on
   std::uint64_t esc_fault_tick_ = 0U;
-  [[nodiscard]] bool escFaulted(std::uint64_t tick) const { return esc_fault_index_ >= 0 && tick >= esc_fault_tick_; }
+  [[nodiscard]] bool escFaulted(std::uint64_t tick) const {
+    return esc_fault_index_ >= 0 && tick >= esc_fault_tick_;
+  }
 
-  bool have_nav_ = false;              //!< nav_msg_ holds a published sample (for republish)
-  protocol::NavStateMsg nav_msg_{};    //!< the last NavState published
-  bool answered_ = false;              //!< answered_tick_ has been answered
+  bool have_nav_ = false;            //!< nav_msg_ holds a published sample (for republish)
+  protocol::NavStateMsg nav_msg_{};  //!< the last NavState published
+  bool answered_ = false;            //!< answered_tick_ has been answered
   std::uint64_t answered_tick_ = 0U;
 
   core::Vector6 eta_;

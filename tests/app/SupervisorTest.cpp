@@ -193,12 +193,14 @@ const Condition kConditions[] = {
        in.nav_age_ns = SupervisorInput::kNavNever;
      }},
     {"NavInvalid", kReasonNavInvalid, [](SupervisorInput& in) { in.nav_invalid = true; }},
-    {"NonFiniteOutput", kReasonNonFiniteOutput, [](SupervisorInput& in) { in.last_step_output_finite = false; }},
+    {"NonFiniteOutput", kReasonNonFiniteOutput,
+     [](SupervisorInput& in) { in.last_step_output_finite = false; }},
     {"CoreNonFiniteInput", kReasonCoreFault,
      [](SupervisorInput& in) { in.last_step_faults = core::kFaultNonFiniteInput; }},
     {"CoreNonFiniteOutput", kReasonCoreFault,
      [](SupervisorInput& in) { in.last_step_faults = core::kFaultNonFiniteOutput | core::kFaultWeightNorm; }},
-    {"CoreNoThrusters", kReasonCoreFault, [](SupervisorInput& in) { in.last_step_faults = core::kFaultNoThrusters; }},
+    {"CoreNoThrusters", kReasonCoreFault,
+     [](SupervisorInput& in) { in.last_step_faults = core::kFaultNoThrusters; }},
     {"LoopStall", kReasonLoopStall, [](SupervisorInput& in) { in.last_step_ns = in.now_ns - 5'000'001U; }},
 };
 
@@ -255,7 +257,8 @@ INSTANTIATE_TEST_SUITE_P(All, SupervisorCondition, ::testing::ValuesIn(kConditio
 std::vector<Condition> fatalConditions() {
   std::vector<Condition> out;
   for (const Condition& c : kConditions) {
-    if (c.reason != kReasonNavInvalid) out.push_back(c);
+    if (c.reason != kReasonNavInvalid)
+      out.push_back(c);
   }
   return out;
 }
@@ -269,7 +272,8 @@ TEST(Supervisor, InvalidNavigationWhileArmedIsReportedButGoesStaleToFault) {
   in.nav_invalid = true;
   in.nav_fresh_valid = false;
   const SupervisorDecision& d = h.sup.update(in);
-  EXPECT_EQ(d.state, SupervisorState::kArmed) << "one rejected sample: the law goes on with the last valid one";
+  EXPECT_EQ(d.state, SupervisorState::kArmed)
+      << "one rejected sample: the law goes on with the last valid one";
   EXPECT_NE(d.conditions & kReasonNavInvalid, 0U) << "but it is reported";
   EXPECT_TRUE(d.engage);
   // Invalid samples do not refresh the age: once it passes the timeout the vehicle faults as stale.
@@ -347,7 +351,7 @@ TEST(Supervisor, StaleNavigationFaultsAfterExactlyTheBound) {
   Harness h;
   h.arm();
   const std::uint64_t last_nav_ns = h.now_ns;  // the arm tick carried the last sample
-  for (int i = 1; i <= 20; ++i) {  // age 1 ms … 20 ms = nav_timeout_ns: still armed
+  for (int i = 1; i <= 20; ++i) {              // age 1 ms … 20 ms = nav_timeout_ns: still armed
     SupervisorInput in = h.healthy();
     in.nav_fresh_valid = false;
     in.nav_age_ns = in.now_ns - last_nav_ns;
@@ -430,8 +434,8 @@ TEST(Supervisor, InvalidConfigIsAPermanentFault) {
   Harness h(c);
   EXPECT_EQ(h.sup.state(), SupervisorState::kFault);
   EXPECT_EQ(h.sup.decision().fault_reasons, kReasonConfig);
-  for (const OperatorCommand cmd : {OperatorCommand::kDisarm, OperatorCommand::kArm, OperatorCommand::kDisarm,
-                                    OperatorCommand::kArm}) {
+  for (const OperatorCommand cmd :
+       {OperatorCommand::kDisarm, OperatorCommand::kArm, OperatorCommand::kDisarm, OperatorCommand::kArm}) {
     const SupervisorDecision& d = h.command(cmd);
     EXPECT_EQ(d.state, SupervisorState::kFault);
     expectZeroStandby(d);
@@ -456,13 +460,13 @@ TEST(Supervisor, GateZeroesNonFiniteCommandsEvenWhenEngaged) {
 
 TEST(Supervisor, CountersFollowASession) {
   Harness h;
-  h.arm();                                                     // 10 boot + Disarm + Arm ticks
-  static_cast<void>(h.tick());                                 // armed
-  static_cast<void>(h.command(OperatorCommand::kDisarm));      // armed → disarmed
-  static_cast<void>(h.command(OperatorCommand::kArm));         // → armed
-  static_cast<void>(h.command(OperatorCommand::kEStop));       // → fault
-  static_cast<void>(h.command(OperatorCommand::kDisarm));      // → disarmed
-  SupervisorInput in = h.healthy();                            // stale while disarmed: counted, no fault
+  h.arm();                                                 // 10 boot + Disarm + Arm ticks
+  static_cast<void>(h.tick());                             // armed
+  static_cast<void>(h.command(OperatorCommand::kDisarm));  // armed → disarmed
+  static_cast<void>(h.command(OperatorCommand::kArm));     // → armed
+  static_cast<void>(h.command(OperatorCommand::kEStop));   // → fault
+  static_cast<void>(h.command(OperatorCommand::kDisarm));  // → disarmed
+  SupervisorInput in = h.healthy();                        // stale while disarmed: counted, no fault
   in.nav_fresh_valid = false;
   in.nav_age_ns = SupervisorInput::kNavNever;
   static_cast<void>(h.sup.update(in));

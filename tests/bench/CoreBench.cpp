@@ -44,8 +44,12 @@ void controllerBench(benchmark::State& state, ControllerMode mode) {
     benchmark::DoNotOptimize(out.tau_body.data());
   }
 }
-void BM_NnControllerStep(benchmark::State& state) { controllerBench(state, ControllerMode::kNn); }
-void BM_NnControllerStepPdOnly(benchmark::State& state) { controllerBench(state, ControllerMode::kPd); }
+void BM_NnControllerStep(benchmark::State& state) {
+  controllerBench(state, ControllerMode::kNn);
+}
+void BM_NnControllerStepPdOnly(benchmark::State& state) {
+  controllerBench(state, ControllerMode::kPd);
+}
 BENCHMARK(BM_NnControllerStep);
 BENCHMARK(BM_NnControllerStepPdOnly);
 
@@ -66,13 +70,21 @@ void allocationBench(benchmark::State& state, Scalar scale,
     benchmark::DoNotOptimize(r.command.data());
   }
 }
-void BM_Allocation8Feasible(benchmark::State& state) { allocationBench(state, 1.0); }
-void BM_Allocation8Saturated(benchmark::State& state) { allocationBench(state, 8.0); }
+void BM_Allocation8Feasible(benchmark::State& state) {
+  allocationBench(state, 1.0);
+}
+void BM_Allocation8Saturated(benchmark::State& state) {
+  allocationBench(state, 8.0);
+}
 BENCHMARK(BM_Allocation8Feasible);
 BENCHMARK(BM_Allocation8Saturated);
 // Same wrenches on the BlueROV2 Heavy with T200 curves (the command inverse is not closed-form there).
-void BM_Allocation8T200Feasible(benchmark::State& state) { allocationBench(state, 1.0, test::blueRov2Heavy()); }
-void BM_Allocation8T200Saturated(benchmark::State& state) { allocationBench(state, 8.0, test::blueRov2Heavy()); }
+void BM_Allocation8T200Feasible(benchmark::State& state) {
+  allocationBench(state, 1.0, test::blueRov2Heavy());
+}
+void BM_Allocation8T200Saturated(benchmark::State& state) {
+  allocationBench(state, 8.0, test::blueRov2Heavy());
+}
 BENCHMARK(BM_Allocation8T200Feasible);
 BENCHMARK(BM_Allocation8T200Saturated);
 

@@ -16,8 +16,12 @@
 namespace auv::sim {
 namespace {
 
-core::Vector6 etaSample() { return (core::Vector6() << 1.0, -2.0, 3.0, 0.05, -0.03, 0.4).finished(); }
-core::Vector6 nuSample() { return (core::Vector6() << 0.5, 0.05, -0.02, 0.01, 0.02, -0.03).finished(); }
+core::Vector6 etaSample() {
+  return (core::Vector6() << 1.0, -2.0, 3.0, 0.05, -0.03, 0.4).finished();
+}
+core::Vector6 nuSample() {
+  return (core::Vector6() << 0.5, 0.05, -0.02, 0.01, 0.02, -0.03).finished();
+}
 
 void nuDotBench(benchmark::State& state, const PlantModel& plant) {
   const core::Vector6 eta = etaSample();
@@ -32,8 +36,12 @@ void nuDotBench(benchmark::State& state, const PlantModel& plant) {
     nu[0] += 1e-12;
   }
 }
-void BM_NpsAuvNuDot(benchmark::State& s) { nuDotBench(s, *makeNpsAuvPlant(NpsVariant::kCorrected)); }
-void BM_BlueRov2NuDot(benchmark::State& s) { nuDotBench(s, *makeBlueRov2HeavyPlant()); }
+void BM_NpsAuvNuDot(benchmark::State& s) {
+  nuDotBench(s, *makeNpsAuvPlant(NpsVariant::kCorrected));
+}
+void BM_BlueRov2NuDot(benchmark::State& s) {
+  nuDotBench(s, *makeBlueRov2HeavyPlant());
+}
 BENCHMARK(BM_NpsAuvNuDot);
 BENCHMARK(BM_BlueRov2NuDot);
 

@@ -27,8 +27,8 @@ struct BadCase {
   Loader loader;
   const char* source;  //!< shipped config (relative to config/) to mutate, fixture (relative to
                        //!< data/config/), or nullptr: the whole file is `to`
-  bool fixture;      //!< source is a fixture used as is
-  const char* from;  //!< text to replace (unused for fixtures)
+  bool fixture;        //!< source is a fixture used as is
+  const char* from;    //!< text to replace (unused for fixtures)
   const char* to;
   const char* key;     //!< expected ConfigError::key
   const char* reason;  //!< expected substring of ConfigError::reason

@@ -13,13 +13,15 @@ using test::writeTemp;
 
 bool hasError(const Loaded<FirmwareConfig>& l, const std::string& key, const std::string& reason_part) {
   for (const ConfigError& e : l.errors) {
-    if (e.key == key && e.message().find(reason_part) != std::string::npos) return true;
+    if (e.key == key && e.message().find(reason_part) != std::string::npos)
+      return true;
   }
   return false;
 }
 
 TEST(FirmwareConfig, ShippedFilesLoad) {
-  for (const char* f : {"firmware/npsauv_paper.toml", "firmware/npsauv_paper_literal.toml", "firmware/bluerov2_heavy.toml"}) {
+  for (const char* f :
+       {"firmware/npsauv_paper.toml", "firmware/npsauv_paper_literal.toml", "firmware/bluerov2_heavy.toml"}) {
     const Loaded<FirmwareConfig> l = loadFirmware(configPath(f));
     ASSERT_TRUE(l.ok()) << f << ": " << (l.errors.empty() ? "" : l.errors[0].message());
     EXPECT_EQ(l.value->periodS(), 0.001) << f;
@@ -47,13 +49,15 @@ TEST(FirmwareConfig, BadValuesNameFileKeyAndReasonAndYieldNothing) {
   for (const char* sub : {"controller", "vehicles", "trajectories"}) {
     const std::string from = std::string("\"../") + sub + "/";
     const std::string to = "\"" + std::string(AUV_CONFIG_DIR) + "/" + sub + "/";
-    for (std::size_t p = text.find(from); p != std::string::npos; p = text.find(from)) text.replace(p, from.size(), to);
+    for (std::size_t p = text.find(from); p != std::string::npos; p = text.find(from))
+      text.replace(p, from.size(), to);
   }
   auto mutate = [&](const std::string& from, const std::string& to) {
     std::string t = text;
     const std::size_t p = t.find(from);
     EXPECT_NE(p, std::string::npos) << "anchor '" << from << "' not in the shipped file";
-    if (p != std::string::npos) t.replace(p, from.size(), to);
+    if (p != std::string::npos)
+      t.replace(p, from.size(), to);
     return loadFirmware(writeTemp("fw_mut.toml", t));
   };
   {
@@ -62,15 +66,17 @@ TEST(FirmwareConfig, BadValuesNameFileKeyAndReasonAndYieldNothing) {
     EXPECT_FALSE(l.value.has_value());
     EXPECT_TRUE(hasError(l, "loop.timing", "unknown value")) << l.errors.size();
   }
-  EXPECT_TRUE(hasError(mutate("stall_timeout_s = 0.005", "stall_timeout_s = 0.0005"), "safety.stall_timeout_s",
-                       "longer than the loop period"));
+  EXPECT_TRUE(hasError(mutate("stall_timeout_s = 0.005", "stall_timeout_s = 0.0005"),
+                       "safety.stall_timeout_s", "longer than the loop period"));
   EXPECT_TRUE(hasError(mutate("fifo_priority = 80", "fifo_priority = 120"), "loop.fifo_priority", ""));
-  EXPECT_TRUE(hasError(mutate("interface = \"vcan0\"", "interface = \"a_very_long_can_name0\""), "can.interface",
-                       "IFNAMSIZ"));
+  EXPECT_TRUE(hasError(mutate("interface = \"vcan0\"", "interface = \"a_very_long_can_name0\""),
+                       "can.interface", "IFNAMSIZ"));
   EXPECT_TRUE(hasError(mutate("every = 20", "every = 0"), "telemetry.every", ""));
   EXPECT_TRUE(hasError(mutate("[safety]", "[safety]\nnav_timeout = 1.0"), "safety.nav_timeout", ""));
-  const Loaded<FirmwareConfig> missing = mutate("trajectories/npsauv_paper_square.toml", "trajectories/nope.toml");
-  EXPECT_TRUE(hasError(missing, "firmware.trajectory", "cannot read")) << "the naming file and key are reported";
+  const Loaded<FirmwareConfig> missing =
+      mutate("trajectories/npsauv_paper_square.toml", "trajectories/nope.toml");
+  EXPECT_TRUE(hasError(missing, "firmware.trajectory", "cannot read"))
+      << "the naming file and key are reported";
   EXPECT_FALSE(missing.value.has_value());
 }
 

@@ -1,5 +1,6 @@
-// ControlCoreTest.cpp — the whole core step: faults force exact zero commands at once, and the anti-windup hold
-// (NnParams::adaptation_hold_shortfall) stops adaptation exactly while the thrusters cannot deliver the wrench.
+// ControlCoreTest.cpp — the whole core step: faults force exact zero commands at once, and the anti-windup
+// hold (NnParams::adaptation_hold_shortfall) stops adaptation exactly while the thrusters cannot deliver the
+// wrench.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,15 +22,15 @@ CoreParams paramsWithThrust(Scalar max_n, Scalar hold) {
 }
 
 TEST(ControlCoreTest, AntiWindupHoldsTheWeightsOnlyWhileTheThrustersFallShort) {
-  // The reference starts at rest at the target while the vehicle sits at the origin: a large error from tick 0
-  // that 5 N thrusters cannot act on.
+  // The reference starts at rest at the target while the vehicle sits at the origin: a large error from tick
+  // 0 that 5 N thrusters cannot act on.
   const CoreParams held_params = paramsWithThrust(5.0, 0.2);
   const Vector6 target = held_params.reference.hold_eta;
   ControlCore held;
   ControlCore free;
   ASSERT_TRUE(held.init(held_params, target));
   ASSERT_TRUE(free.init(paramsWithThrust(5.0, 0.0), target));
-  Measurement m;  // vehicle stays at the origin: the error persists
+  Measurement m;                                   // vehicle stays at the origin: the error persists
   EXPECT_FALSE(held.step(m, 0U).adaptation_held);  // tick 0 adapts: no shortfall seen yet
   static_cast<void>(free.step(m, 0U));
   const NnWMatrix w1 = held.controller().w();

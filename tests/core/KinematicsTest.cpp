@@ -23,9 +23,10 @@ TEST(KinematicsTest, RotationIsYawThenPitchThenRoll) {
   const Scalar phi = 0.2;
   const Scalar theta = -0.3;
   const Scalar psi = 1.1;
-  const Matrix3 expected = (Eigen::AngleAxisd(psi, Vector3::UnitZ()) * Eigen::AngleAxisd(theta, Vector3::UnitY()) *
-                            Eigen::AngleAxisd(phi, Vector3::UnitX()))
-                               .toRotationMatrix();
+  const Matrix3 expected =
+      (Eigen::AngleAxisd(psi, Vector3::UnitZ()) * Eigen::AngleAxisd(theta, Vector3::UnitY()) *
+       Eigen::AngleAxisd(phi, Vector3::UnitX()))
+          .toRotationMatrix();
   EXPECT_LT((rotationZyx(phi, theta, psi) - expected).norm(), 1e-14);
 }
 

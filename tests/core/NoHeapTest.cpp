@@ -26,10 +26,10 @@ void noteAllocation() {
 #if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
 // glibc: the C allocator is interposable; __libc_* are its real entry points. (Sanitizers own malloc.)
 extern "C" {
-void* __libc_malloc(std::size_t);            // NOLINT(bugprone-reserved-identifier)
+void* __libc_malloc(std::size_t);               // NOLINT(bugprone-reserved-identifier)
 void* __libc_calloc(std::size_t, std::size_t);  // NOLINT(bugprone-reserved-identifier)
-void* __libc_realloc(void*, std::size_t);     // NOLINT(bugprone-reserved-identifier)
-void* malloc(std::size_t n) {                 // NOLINT
+void* __libc_realloc(void*, std::size_t);       // NOLINT(bugprone-reserved-identifier)
+void* malloc(std::size_t n) {                   // NOLINT
   noteAllocation();
   return __libc_malloc(n);
 }
@@ -43,10 +43,14 @@ void* realloc(void* p, std::size_t n) {  // NOLINT
 }
 }
 constexpr bool kMallocCounted = true;
-void* rawAlloc(std::size_t n) { return __libc_malloc(n); }
+void* rawAlloc(std::size_t n) {
+  return __libc_malloc(n);
+}
 #else
 constexpr bool kMallocCounted = false;
-void* rawAlloc(std::size_t n) { return std::malloc(n); }  // NOLINT(cppcoreguidelines-no-malloc)
+void* rawAlloc(std::size_t n) {
+  return std::malloc(n);
+}  // NOLINT(cppcoreguidelines-no-malloc)
 #endif
 
 // --- counting replacements of the global allocation functions -------------------------------------------
@@ -57,12 +61,16 @@ void* operator new(std::size_t n) {
   }
   throw std::bad_alloc();
 }
-void* operator new[](std::size_t n) { return ::operator new(n); }
+void* operator new[](std::size_t n) {
+  return ::operator new(n);
+}
 void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
   noteAllocation();
   return rawAlloc(n == 0 ? 1 : n);
 }
-void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return ::operator new(n, t); }
+void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept {
+  return ::operator new(n, t);
+}
 void* operator new(std::size_t n, std::align_val_t a) {
   noteAllocation();
   const std::size_t align = static_cast<std::size_t>(a);
@@ -71,17 +79,33 @@ void* operator new(std::size_t n, std::align_val_t a) {
   }
   throw std::bad_alloc();
 }
-void* operator new[](std::size_t n, std::align_val_t a) { return ::operator new(n, a); }
-void operator delete(void* p) noexcept { std::free(p); }  // NOLINT(cppcoreguidelines-no-malloc)
-void operator delete[](void* p) noexcept { std::free(p); }  // NOLINT(cppcoreguidelines-no-malloc)
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }  // NOLINT(cppcoreguidelines-no-malloc)
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }  // NOLINT(cppcoreguidelines-no-malloc)
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }  // NOLINT
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }  // NOLINT
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }  // NOLINT
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }  // NOLINT
-
-
+void* operator new[](std::size_t n, std::align_val_t a) {
+  return ::operator new(n, a);
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}  // NOLINT(cppcoreguidelines-no-malloc)
+void operator delete[](void* p) noexcept {
+  std::free(p);
+}  // NOLINT(cppcoreguidelines-no-malloc)
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}  // NOLINT(cppcoreguidelines-no-malloc)
+void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}  // NOLINT(cppcoreguidelines-no-malloc)
+void operator delete(void* p, std::align_val_t) noexcept {
+  std::free(p);
+}  // NOLINT
+void operator delete[](void* p, std::align_val_t) noexcept {
+  std::free(p);
+}  // NOLINT
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}  // NOLINT
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}  // NOLINT
 
 namespace auv::core {
 namespace {

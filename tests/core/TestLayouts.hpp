@@ -13,10 +13,10 @@ inline ThrusterLayout eightThrusterLayout(Scalar max_fwd_n = 40.0, Scalar max_re
                                           Scalar rate_n_per_s = 0.0) {
   ThrusterLayout layout{};
   const Scalar s = 1.0 / std::sqrt(2.0);
-  const Vector3 pos[8] = {{0.156, 0.111, 0.085}, {0.156, -0.111, 0.085}, {-0.156, 0.111, 0.085},
+  const Vector3 pos[8] = {{0.156, 0.111, 0.085},   {0.156, -0.111, 0.085}, {-0.156, 0.111, 0.085},
                           {-0.156, -0.111, 0.085}, {0.12, 0.218, 0.0},     {0.12, -0.218, 0.0},
                           {-0.12, 0.218, 0.0},     {-0.12, -0.218, 0.0}};
-  const Vector3 dir[8] = {{s, -s, 0.0}, {s, s, 0.0},     {-s, -s, 0.0},    {-s, s, 0.0},
+  const Vector3 dir[8] = {{s, -s, 0.0},     {s, s, 0.0},      {-s, -s, 0.0},    {-s, s, 0.0},
                           {0.0, 0.0, -1.0}, {0.0, 0.0, -1.0}, {0.0, 0.0, -1.0}, {0.0, 0.0, -1.0}};
   for (int i = 0; i < 8; ++i) {
     ThrusterParams& t = layout.thrusters[static_cast<std::size_t>(i)];

@@ -32,8 +32,8 @@ config::FirmwareConfig loadReplayFirmware() {
 }
 
 /// The replay with the compiled-in parameters and the image's law.
-/// A fresh law for every run (a law keeps its faulted-thruster mask across init, as app::CoreControlLaw does).
-/// Static storage: ~50 KB of core state.
+/// A fresh law for every run (a law keeps its faulted-thruster mask across init, as app::CoreControlLaw
+/// does). Static storage: ~50 KB of core state.
 ReplayResult runCompiledIn(ReplayTable& table) {
   static std::optional<ReplayCoreLaw> law;
   law.emplace(nullptr);
@@ -45,8 +45,8 @@ TEST(M7ReplayTest, ParamsHeaderIsWhatTheLoaderGivesNow) {
   const config::FirmwareConfig fw = loadReplayFirmware();
   const std::string committed = readFile(kRoot + "/firmware/targets/m7/replay/ReplayParams.hpp");
   ASSERT_FALSE(committed.empty());
-  EXPECT_EQ(paramsHeader(fw), committed)
-      << "firmware/targets/m7/replay/ReplayParams.hpp is out of date: run auv_m7_replay_gen (docs/m7-image.md)";
+  EXPECT_EQ(paramsHeader(fw), committed) << "firmware/targets/m7/replay/ReplayParams.hpp is out of date: run "
+                                            "auv_m7_replay_gen (docs/m7-image.md)";
 }
 
 TEST(M7ReplayTest, HostReproducesTheCommittedTable) {
@@ -65,7 +65,8 @@ TEST(M7ReplayTest, TheRunArmsAndTheControllerWorks) {
   ASSERT_TRUE(res.ok);
   // Boot needs boot_fresh_samples, the Arm edge comes at kReplayArmStep: armed from then to the end.
   EXPECT_EQ(res.armed_steps, static_cast<std::uint32_t>(kReplaySteps) - kReplayArmStep);
-  EXPECT_GE(res.status_frames, static_cast<std::uint32_t>(kReplaySteps) / replayNodeConfig().status_every - 1U);
+  EXPECT_GE(res.status_frames,
+            static_cast<std::uint32_t>(kReplaySteps) / replayNodeConfig().status_every - 1U);
   const ReplayRow& last = table.back();
   EXPECT_EQ(last.state, static_cast<std::uint8_t>(app::SupervisorState::kArmed));
   EXPECT_EQ(last.readiness, static_cast<std::uint8_t>(protocol::ThrusterReadiness::kEngaged));
@@ -73,9 +74,9 @@ TEST(M7ReplayTest, TheRunArmsAndTheControllerWorks) {
   for (const double c : last.command) {
     command_sum += std::abs(c);
   }
-  EXPECT_GT(command_sum, 1e-3);                   // the thrusters are driven
-  EXPECT_GT(std::abs(last.eta[0]), 1e-6);         // and the plant moved [m]
-  EXPECT_GT(last.w_norm, table[10].w_norm);       // the output layer adapted
+  EXPECT_GT(command_sum, 1e-3);              // the thrusters are driven
+  EXPECT_GT(std::abs(last.eta[0]), 1e-6);    // and the plant moved [m]
+  EXPECT_GT(last.w_norm, table[10].w_norm);  // the output layer adapted
   // T1 failed at kReplayEscFaultStep and the EscFeedback said so: it is out of the allocation, the others
   // carry the wrench.
   EXPECT_EQ(last.command[0], 0.0);

@@ -2,7 +2,8 @@
 //   firmware/targets/m7/replay/ReplayParams.hpp   from config/firmware/npsauv_paper.toml (TOML loader)
 //   tests/data/m7/replay_expected.inc             the host's replay rows with those parameters
 // Usage: auv_m7_replay_gen <source dir>. Exit 0 on success, 1 on a configuration or write error.
-// The replay runs with the parameters as loaded now (not the compiled-in header), so one run regenerates both.
+// The replay runs with the parameters as loaded now (not the compiled-in header), so one run regenerates
+// both.
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -39,8 +40,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   static auv::m7::ReplayTable table{};
-  const auv::m7::ReplayResult res = auv::m7::runReplay(
-      law, fw.core.thrusters, fw.nodeConfig(auv::config::LoopTiming::kLockStep), table);
+  const auv::m7::ReplayResult res =
+      auv::m7::runReplay(law, fw.core.thrusters, fw.nodeConfig(auv::config::LoopTiming::kLockStep), table);
   if (!res.ok) {
     std::fprintf(stderr, "replay failed (armed steps %u)\n", res.armed_steps);
     return 1;

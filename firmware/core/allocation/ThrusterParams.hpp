@@ -17,13 +17,13 @@ enum class ThrustCurveKind : std::uint8_t {
 };
 
 struct ThrusterParams {
-  Vector3 position_m = Vector3::Zero();      //!< thruster location in the body frame (FRD, about CO) [m]
-  Vector3 direction = Vector3::UnitX();      //!< unit thrust direction for a positive command (body frame)
-  Scalar direction_sign = 1.0;               //!< +1 or −1: propeller handedness / wiring (MOT_n_DIRECTION)
-  Scalar max_forward_thrust_n = 0.0;         //!< thrust at command +1 [N], > 0
-  Scalar max_reverse_thrust_n = 0.0;         //!< |thrust| at command −1 [N], > 0 (asymmetric)
-  Scalar deadband_command = 0.0;             //!< |command| ≤ this gives no thrust [-], in [0, 1)
-  Scalar rate_limit_n_per_s = 0.0;           //!< max |dT/dt| [N/s]; 0 = unlimited
+  Vector3 position_m = Vector3::Zero();  //!< thruster location in the body frame (FRD, about CO) [m]
+  Vector3 direction = Vector3::UnitX();  //!< unit thrust direction for a positive command (body frame)
+  Scalar direction_sign = 1.0;           //!< +1 or −1: propeller handedness / wiring (MOT_n_DIRECTION)
+  Scalar max_forward_thrust_n = 0.0;     //!< thrust at command +1 [N], > 0
+  Scalar max_reverse_thrust_n = 0.0;     //!< |thrust| at command −1 [N], > 0 (asymmetric)
+  Scalar deadband_command = 0.0;         //!< |command| ≤ this gives no thrust [-], in [0, 1)
+  Scalar rate_limit_n_per_s = 0.0;       //!< max |dT/dt| [N/s]; 0 = unlimited
   ThrustCurveKind curve = ThrustCurveKind::kQuadratic;
 };
 

@@ -10,18 +10,24 @@ namespace auv::core {
 namespace {
 
 /// Logistic sigmoid. Finite for every finite z: exp(−z) → +inf gives 1/inf = 0, never NaN.
-[[nodiscard]] Scalar logistic(Scalar z) { return 1.0 / (1.0 + std::exp(-z)); }
+[[nodiscard]] Scalar logistic(Scalar z) {
+  return 1.0 / (1.0 + std::exp(-z));
+}
 
 [[nodiscard]] bool inputsFinite(const ReferenceSample& ref, const Measurement& meas) {
   return ref.eta_d.allFinite() && ref.eta_d_dot.allFinite() && ref.eta_d_ddot.allFinite() &&
          meas.eta.allFinite() && meas.nu.allFinite();
 }
 
-[[nodiscard]] bool nonNegativeFinite(Scalar value) { return std::isfinite(value) && value >= 0.0; }
+[[nodiscard]] bool nonNegativeFinite(Scalar value) {
+  return std::isfinite(value) && value >= 0.0;
+}
 
 }  // namespace
 
-NnController::NnController() { init(NnControllerParams{}); }
+NnController::NnController() {
+  init(NnControllerParams{});
+}
 
 void NnController::init(const NnControllerParams& params) {
   params_ = params;
@@ -57,9 +63,13 @@ void NnController::reset() {
   refreshNorms();
 }
 
-const NnWMatrix& NnController::w() const { return w_[active_]; }
+const NnWMatrix& NnController::w() const {
+  return w_[active_];
+}
 
-const NnVMatrix& NnController::v() const { return v_[active_]; }
+const NnVMatrix& NnController::v() const {
+  return v_[active_];
+}
 
 void NnController::setWeights(const NnWMatrix& w, const NnVMatrix& v) {
   if (!w.allFinite() || !v.allFinite()) {
@@ -70,7 +80,9 @@ void NnController::setWeights(const NnWMatrix& w, const NnVMatrix& v) {
   refreshNorms();
 }
 
-const NnControllerParams& NnController::params() const { return params_; }
+const NnControllerParams& NnController::params() const {
+  return params_;
+}
 
 bool NnController::paramsValid(const NnControllerParams& p) {
   const bool mode_ok = p.mode == ControllerMode::kNn || p.mode == ControllerMode::kPd;
@@ -78,9 +90,10 @@ bool NnController::paramsValid(const NnControllerParams& p) {
                           (p.lambda.array() >= 0.0).all() && p.input_scale.allFinite() &&
                           p.inertia_scale.allFinite() && (p.inertia_scale.array() > 0.0).all();
   const bool scalars_ok = nonNegativeFinite(p.f_gain) && nonNegativeFinite(p.g_gain) &&
-                          nonNegativeFinite(p.kappa) && nonNegativeFinite(p.kz) && nonNegativeFinite(p.z_bound) &&
-                          nonNegativeFinite(p.init_v_range) && nonNegativeFinite(p.init_w_range) &&
-                          nonNegativeFinite(p.weight_norm_limit) && std::isfinite(p.dt_s) && p.dt_s > 0.0;
+                          nonNegativeFinite(p.kappa) && nonNegativeFinite(p.kz) &&
+                          nonNegativeFinite(p.z_bound) && nonNegativeFinite(p.init_v_range) &&
+                          nonNegativeFinite(p.init_w_range) && nonNegativeFinite(p.weight_norm_limit) &&
+                          std::isfinite(p.dt_s) && p.dt_s > 0.0;
   return mode_ok && vectors_ok && scalars_ok;
 }
 
@@ -168,8 +181,8 @@ ControllerOutput NnController::step(const ReferenceSample& ref, const Measuremen
   // ---- Tuning laws, forward Euler, both at the previous weights, written out of place ----
   const Scalar dt = params_.dt_s;
   const Scalar r_norm = r.norm();
-  const Scalar w_rate = dt * params_.f_gain;  // dt·f
-  const Scalar v_rate = dt * params_.g_gain;  // dt·g
+  const Scalar w_rate = dt * params_.f_gain;                    // dt·f
+  const Scalar v_rate = dt * params_.g_gain;                    // dt·g
   const Scalar w_keep = 1.0 - w_rate * params_.kappa * r_norm;  // 1 − dt·κ·f·‖r‖ (e-modification)
   const Scalar v_keep = 1.0 - v_rate * params_.kappa * r_norm;  // 1 − dt·κ·g·‖r‖
 

@@ -22,9 +22,9 @@ inline constexpr int kNnBlockEtaDot = 3 * kDof;    //!< η̇ = J(η)ν [m/s, rad
 inline constexpr int kNnBlockEta = 4 * kDof;       //!< η    [m, rad]
 
 using NnInputVector = Eigen::Matrix<Scalar, kNnInputs, 1>;
-using NnInputBarVector = Eigen::Matrix<Scalar, kNnInputsBar, 1>;   //!< x̄ = [1; x]
+using NnInputBarVector = Eigen::Matrix<Scalar, kNnInputsBar, 1>;  //!< x̄ = [1; x]
 using NnHiddenVector = Eigen::Matrix<Scalar, kNnHidden, 1>;
-using NnHiddenBarVector = Eigen::Matrix<Scalar, kNnHiddenBar, 1>;  //!< σ̄ = [1; σ]
+using NnHiddenBarVector = Eigen::Matrix<Scalar, kNnHiddenBar, 1>;   //!< σ̄ = [1; σ]
 using NnVMatrix = Eigen::Matrix<Scalar, kNnInputs + 1, kNnHidden>;  //!< V̂ 31×60
 using NnWMatrix = Eigen::Matrix<Scalar, kNnHidden + 1, kDof>;       //!< Ŵ 61×6
 
@@ -50,11 +50,11 @@ enum class ControllerMode : std::uint8_t {
 
 struct NnControllerParams {
   ControllerMode mode = ControllerMode::kNn;
-  Vector6 kv = Vector6::Constant(220.0);     //!< diag(Kv), paper §5 [N s/m, N m s/rad]
-  Vector6 lambda = Vector6::Constant(5.0);   //!< diag(Λ), paper §5 [1/s]
-  Scalar f_gain = 545.0;                     //!< F = f·I (61×61), paper §5
-  Scalar g_gain = 73.0;                      //!< G = g·I (31×31), paper §5
-  Scalar kappa = 0.0005;                     //!< e-modification gain κ, paper §5 ("k")
+  Vector6 kv = Vector6::Constant(220.0);    //!< diag(Kv), paper §5 [N s/m, N m s/rad]
+  Vector6 lambda = Vector6::Constant(5.0);  //!< diag(Λ), paper §5 [1/s]
+  Scalar f_gain = 545.0;                    //!< F = f·I (61×61), paper §5
+  Scalar g_gain = 73.0;                     //!< G = g·I (31×31), paper §5
+  Scalar kappa = 0.0005;                    //!< e-modification gain κ, paper §5 ("k")
 
   /// Robustifying gain Kz [N s/m per unit ‖Ẑ‖_F] — not in the paper (ours). The proof (eqs. 23-26) only
   /// needs Kz > C₂, the unknown constant bounding the Taylor remainder; it cannot be computed, so the value
@@ -81,10 +81,10 @@ struct NnControllerParams {
   /// Ŵ(0) uniform in ±init_w_range, seeded. Default 0: f̂ = Ŵᵀσ̄ = 0 at the first step, so switching the
   /// controller on is bumpless (it starts as PD + robust term) and the output layer learns from there.
   Scalar init_w_range = 0.0;
-  std::uint64_t seed = 1U;                   //!< PRNG (SplitMix64) seed for the weight initialisation
+  std::uint64_t seed = 1U;  //!< PRNG (SplitMix64) seed for the weight initialisation
   /// ‖Ẑ‖_F projection radius; 0 = off (default: the e-modification already bounds the weights, paper §4).
   Scalar weight_norm_limit = 0.0;
-  Scalar dt_s = 0.001;                       //!< forward-Euler step of the tuning laws [s] (1 kHz loop)
+  Scalar dt_s = 0.001;  //!< forward-Euler step of the tuning laws [s] (1 kHz loop)
   /// Per-DOF inertia scale S [kg, kg, kg, kg m², kg m², kg m²]: τ_η = S·(f̂ + Kv r + Kz(‖Ẑ‖_F + Z_B) r).
   /// Default 1 = the paper's equations literally. Why it exists: the paper's gains (Kv = 220, F = 545,
   /// G = 73) are not dimensionless, and on the dimensional NPS AUV II (M_11 ≈ 6023 kg) they give a PD loop

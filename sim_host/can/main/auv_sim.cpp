@@ -7,9 +7,9 @@
 // interface, output file); 3 the controller stopped answering (lock-step give-up) or never appeared.
 #include <CLI/CLI.hpp>
 
+#include <array>
 #include <atomic>
 #include <cmath>
-#include <array>
 #include <csignal>
 #include <cstring>
 #include <fstream>
@@ -33,7 +33,9 @@ namespace lb = auv::hal::linux_backend;
 std::atomic<bool> g_stop{false};  // set by SIGINT/SIGTERM (lock-free, async-signal-safe)
 static_assert(std::atomic<bool>::is_always_lock_free);
 
-extern "C" void onSignal(int /*sig*/) { g_stop.store(true, std::memory_order_relaxed); }
+extern "C" void onSignal(int /*sig*/) {
+  g_stop.store(true, std::memory_order_relaxed);
+}
 
 /// BusWaiter over the SocketCAN port: poll(2) on the socket, link supervision (reconnect) between ticks.
 class SocketCanWaiter final : public auv::sim::BusWaiter {
@@ -71,23 +73,28 @@ int main(int argc, char** argv) {
   double peer_wait_s = 5.0;
   double arm_at_s = -1.0;
   app.add_option("-s,--scenario", scenario_path, "scenario TOML (config/scenarios/*.toml)")->required();
-  app.add_option("-i,--interface", interface, "CAN interface (default: the firmware config's [can] interface)");
+  app.add_option("-i,--interface", interface,
+                 "CAN interface (default: the firmware config's [can] interface)");
   app.add_option("--mode", mode_name, "lockstep (deterministic HIL) or realtime (1 kHz)")
       ->check(CLI::IsMember({"lockstep", "realtime"}));
   app.add_option("--duration-s", duration_s, "simulated time [s] (default: the scenario's duration_s)")
       ->check(CLI::PositiveNumber);
   app.add_option("--plant-csv", plant_csv_path, "write the plant CSV here");
-  app.add_option("--operator", operator_name, "auto: send EStopArm Disarm at tick 0 and Arm at [operator] "
-                                              "arm_at_s; none: send no EStopArm")
+  app.add_option("--operator", operator_name,
+                 "auto: send EStopArm Disarm at tick 0 and Arm at [operator] "
+                 "arm_at_s; none: send no EStopArm")
       ->check(CLI::IsMember({"auto", "none"}));
-  app.add_option("--arm-at-s", arm_at_s, "override [operator] arm_at_s [s] (e.g. later on a slow host in real time)")
+  app.add_option("--arm-at-s", arm_at_s,
+                 "override [operator] arm_at_s [s] (e.g. later on a slow host in real time)")
       ->check(CLI::PositiveNumber);
   app.add_option("--summary", summary_path, "write the key=value run summary here at the end");
-  app.add_option("--answer-timeout-s", answer_timeout_s, "lock-step: resend NavState after this wall time [s]")
+  app.add_option("--answer-timeout-s", answer_timeout_s,
+                 "lock-step: resend NavState after this wall time [s]")
       ->check(CLI::Range(1e-4, 60.0));
   app.add_option("--give-up-s", give_up_s, "lock-step: exit 3 after this long without an answer [s]")
       ->check(CLI::Range(1e-3, 3600.0));
-  app.add_option("--peer-wait-s", peer_wait_s, "wait this long for the controller before tick 0 [s]; 0 = start at once")
+  app.add_option("--peer-wait-s", peer_wait_s,
+                 "wait this long for the controller before tick 0 [s]; 0 = start at once")
       ->check(CLI::Range(0.0, 3600.0));
   CLI11_PARSE(app, argc, argv);
 
@@ -138,7 +145,8 @@ int main(int argc, char** argv) {
   const lb::SocketCanOpenResult opened = port.open();
   if (!opened.ok()) {
     std::cerr << "auv_sim: cannot open CAN interface " << interface << ": " << lb::toString(opened.error)
-              << (opened.sys_errno != 0 ? std::string(" (") + std::strerror(opened.sys_errno) + ")" : std::string())
+              << (opened.sys_errno != 0 ? std::string(" (") + std::strerror(opened.sys_errno) + ")"
+                                        : std::string())
               << "\n";
     return 2;
   }

@@ -2,8 +2,8 @@
 // plant, faster than real time, through the CAN codec and the firmware's controller node in lock-step;
 // writes <out>/<controller>.csv (every signal), for nn and pd also <out>/<controller>_fw.csv (the firmware's
 // telemetry, byte-comparable with auv_fw --telemetry) and <out>/<controller>_plant.csv (byte-comparable with
-// auv_sim --plant-csv), and <out>/metrics.md, and prints the metrics table. Exit 0 on success, 1 on a bad scenario (every error printed with file, key and
-// reason), 2 on a run failure.
+// auv_sim --plant-csv), and <out>/metrics.md, and prints the metrics table. Exit 0 on success, 1 on a bad
+// scenario (every error printed with file, key and reason), 2 on a run failure.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
   app.add_option("-o,--out", out_dir, "output folder (created)");
   app.add_option("-c,--controller", only, "run only these controllers (nn, pd, ct)")
       ->check(CLI::IsMember({"nn", "pd", "ct"}));
-  app.add_option("--duration-s", duration_s, "override the scenario's duration [s]")->check(CLI::PositiveNumber);
+  app.add_option("--duration-s", duration_s, "override the scenario's duration [s]")
+      ->check(CLI::PositiveNumber);
   app.add_flag("--no-csv", no_csv, "write no CSV (benchmarking)");
   CLI11_PARSE(app, argc, argv);
 
@@ -59,7 +60,8 @@ int main(int argc, char** argv) {
     auv::sim::OfflineOutputs outputs;
     if (!no_csv) {
       outputs.combined_csv = base + ".csv";
-      if (k != auv::sim::ControllerKind::kCt) {  // the firmware runs nn or pd; ct exists only in the simulator
+      if (k !=
+          auv::sim::ControllerKind::kCt) {  // the firmware runs nn or pd; ct exists only in the simulator
         outputs.fw_csv = base + "_fw.csv";
         outputs.plant_csv = base + "_plant.csv";
       }

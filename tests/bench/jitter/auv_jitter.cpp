@@ -5,8 +5,8 @@
 //   loop   the firmware's own pacing (runtime::LoopTimer + MonotonicClock::sleepUntil on a SCHED_FIFO
 //          thread, RealtimeSetup) doing the firmware's real work each period: a synthetic navigation
 //          source publishes NavState on the in-process bus, the ControllerNode (supervisor + NN core +
-//          allocation, config/firmware/npsauv_paper.toml) answers. Reports the wake-up latency (woke − deadline)
-//          and the step time (read → step → write), overruns.
+//          allocation, config/firmware/npsauv_paper.toml) answers. Reports the wake-up latency (woke −
+//          deadline) and the step time (read → step → write), overruns.
 //   e2e    (--e2e IF) end-to-end latency over SocketCAN: a peer thread sends NavState every interval, the
 //          firmware thread runs the lock-step loop (wait for a frame, step, send ThrusterCmd) and the peer
 //          timestamps the answer. Latency = kernel receive time of the answer − time the NavState was sent.
@@ -76,9 +76,9 @@ void writeJson(const std::string& path, const std::string& what, const Histogram
     }
   }
   o << "\n      },\n      \"cycles\": " << h.count << ",\n      \"min\": " << h.min_ns / 1000U
-    << ",\n      \"max\": " << h.max_ns / 1000U << ",\n      \"avg\": "
-    << (h.count == 0U ? 0.0 : h.sum_ns / static_cast<double>(h.count) / 1000.0) << ",\n      \"overflow\": "
-    << h.overflow << "\n    }\n  }\n}\n";
+    << ",\n      \"max\": " << h.max_ns / 1000U
+    << ",\n      \"avg\": " << (h.count == 0U ? 0.0 : h.sum_ns / static_cast<double>(h.count) / 1000.0)
+    << ",\n      \"overflow\": " << h.overflow << "\n    }\n  }\n}\n";
 }
 
 /// Synthetic navigation: a slow pose oscillation, so the NN and the allocator do real work.
@@ -93,7 +93,8 @@ auv::protocol::NavStateMsg navSample(std::uint32_t k) {
   return m;
 }
 
-void sendOperator(auv::hal::CanPort& port, auv::protocol::AliveCounter& counter, auv::protocol::OperatorCommand c) {
+void sendOperator(auv::hal::CanPort& port, auv::protocol::AliveCounter& counter,
+                  auv::protocol::OperatorCommand c) {
   auv::protocol::EStopArmMsg m;
   m.command = c;
   auv::hal::CanFrame f{};
@@ -104,7 +105,8 @@ void sendOperator(auv::hal::CanPort& port, auv::protocol::AliveCounter& counter,
 
 void sendNav(auv::hal::CanPort& port, auv::protocol::AliveCounter& counter, std::uint32_t k) {
   auv::hal::CanFrame f{};
-  if (auv::protocol::NavStateCodec::encode(navSample(k), counter.next(), f) != auv::protocol::EncodeStatus::kNonFinite) {
+  if (auv::protocol::NavStateCodec::encode(navSample(k), counter.next(), f) !=
+      auv::protocol::EncodeStatus::kNonFinite) {
     static_cast<void>(port.send(f));
   }
 }
@@ -144,8 +146,10 @@ void* loopJob(void* arg) {
     static_cast<void>(clock.sleepUntil(deadline));
     const std::uint64_t woke = clock.nowNs();
     bus.setTimeNs(woke);
-    if (k == 0) sendOperator(peer, op_counter, auv::protocol::OperatorCommand::kDisarm);
-    if (k == 20) sendOperator(peer, op_counter, auv::protocol::OperatorCommand::kArm);
+    if (k == 0)
+      sendOperator(peer, op_counter, auv::protocol::OperatorCommand::kDisarm);
+    if (k == 20)
+      sendOperator(peer, op_counter, auv::protocol::OperatorCommand::kArm);
     sendNav(peer, nav_counter, static_cast<std::uint32_t>(k));
     const auv::app::NodeTelemetry& t = node.tick(woke, timing);
     while (peer.receive(sink) == auv::hal::IoResult::kOk) {
@@ -223,12 +227,15 @@ void runE2e(E2eJob& job, const lb::RealtimeThreadOptions& rt) {
   lb::MonotonicClock clock;
   auv::protocol::AliveCounter nav_counter;
   auv::protocol::AliveCounter op_counter;
-  auv::runtime::LoopTimer timer(clock.nowNs() + 200'000'000U, job.interval_ns);  // 0.2 s for the thread to open
+  auv::runtime::LoopTimer timer(clock.nowNs() + 200'000'000U,
+                                job.interval_ns);  // 0.2 s for the thread to open
   const std::uint64_t warmup = 100U;
   for (std::uint64_t k = 0; k < job.cycles + warmup; ++k) {
     static_cast<void>(clock.sleepUntil(timer.deadline()));
-    if (k == 0) sendOperator(peer, op_counter, auv::protocol::OperatorCommand::kDisarm);
-    if (k == 20) sendOperator(peer, op_counter, auv::protocol::OperatorCommand::kArm);
+    if (k == 0)
+      sendOperator(peer, op_counter, auv::protocol::OperatorCommand::kDisarm);
+    if (k == 20)
+      sendOperator(peer, op_counter, auv::protocol::OperatorCommand::kArm);
     const std::uint64_t sent = clock.nowNs();
     sendNav(peer, nav_counter, static_cast<std::uint32_t>(k));
     // Wait for the answer with this NavTick (bounded: one interval).
@@ -242,7 +249,8 @@ void runE2e(E2eJob& job, const lb::RealtimeThreadOptions& rt) {
       auv::hal::CanFrame f{};
       while (peer.receive(f) == auv::hal::IoResult::kOk) {
         auv::protocol::ThrusterCmdMsg m;
-        if (auv::protocol::ThrusterCmdCodec::decode(f, m) == auv::protocol::DecodeStatus::kOk && m.nav_tick == k) {
+        if (auv::protocol::ThrusterCmdCodec::decode(f, m) == auv::protocol::DecodeStatus::kOk &&
+            m.nav_tick == k) {
           answered = true;
           if (k >= warmup) {
             const std::uint64_t rx = f.timestamp_ns != 0U ? f.timestamp_ns : clock.nowNs();
@@ -266,7 +274,8 @@ double percentileUs(const Histogram& h, double p) {
   std::uint64_t seen = 0U;
   for (std::size_t i = 0; i < kBins; ++i) {
     seen += h.bins[i];
-    if (seen >= target) return static_cast<double>(i);
+    if (seen >= target)
+      return static_cast<double>(i);
   }
   return static_cast<double>(kBins);
 }
@@ -300,11 +309,13 @@ int main(int argc, char** argv) {
 
   auv::config::Loaded<auv::config::FirmwareConfig> fw = auv::config::loadFirmware(config);
   if (!fw.ok()) {
-    for (const auv::config::ConfigError& e : fw.errors) std::cerr << "error: " << e.message() << "\n";
+    for (const auv::config::ConfigError& e : fw.errors)
+      std::cerr << "error: " << e.message() << "\n";
     return 1;
   }
   const lb::RealtimeStepResult locked = lb::RealtimeSetup::lockMemory();
-  if (!locked.ok) std::cerr << "warning: mlockall: " << locked.text() << "\n";
+  if (!locked.ok)
+    std::cerr << "warning: mlockall: " << locked.text() << "\n";
   lb::RealtimeThreadOptions rt;
   rt.fifo_priority = priority;
   rt.cpu = cpu;
@@ -318,12 +329,14 @@ int main(int argc, char** argv) {
     std::cerr << "auv_jitter: cannot start the loop thread: " << t.creation.text() << "\n";
     return 2;
   }
-  if (priority > 0 && !t.scheduling.ok) std::cerr << "warning: SCHED_FIFO: " << t.scheduling.text() << "\n";
-  if (cpu >= 0 && !t.affinity.ok) std::cerr << "warning: affinity: " << t.affinity.text() << "\n";
+  if (priority > 0 && !t.scheduling.ok)
+    std::cerr << "warning: SCHED_FIFO: " << t.scheduling.text() << "\n";
+  if (cpu >= 0 && !t.affinity.ok)
+    std::cerr << "warning: affinity: " << t.affinity.text() << "\n";
   static_cast<void>(lb::RealtimeSetup::joinThread(t.thread));
   std::printf("auv_jitter: %llu cycles at %llu µs, SCHED_FIFO %d, node %s\n",
-              static_cast<unsigned long long>(job->cycles), static_cast<unsigned long long>(interval_us), priority,
-              job->armed ? "armed (NN + allocation ran)" : "NOT armed");
+              static_cast<unsigned long long>(job->cycles), static_cast<unsigned long long>(interval_us),
+              priority, job->armed ? "armed (NN + allocation ran)" : "NOT armed");
   print("loop wake-up latency", job->wake);
   print("loop step (read-step-write)", job->step);
   std::printf("%-28s %llu\n", "loop overruns", static_cast<unsigned long long>(job->overruns));
@@ -337,7 +350,8 @@ int main(int argc, char** argv) {
     e2e->interval_ns = interval_us * 1000U;
     e2e->cycles = job->cycles;
     runE2e(*e2e, rt);
-    if (!e2e->ok) return 2;
+    if (!e2e->ok)
+      return 2;
     print("e2e NavState -> ThrusterCmd", e2e->latency);
     std::printf("%-28s %llu\n", "e2e unanswered", static_cast<unsigned long long>(e2e->lost));
     writeJson(json_prefix + "_e2e.json", "end-to-end NavState to ThrusterCmd", e2e->latency, e2e->lost);

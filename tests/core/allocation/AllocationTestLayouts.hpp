@@ -9,18 +9,18 @@
 namespace auv::core::test {
 
 // Measured T200 full-command thrust and deadband, uf-mil/mil2 PR #570 (reference/allocation.md).
-inline constexpr Scalar kT200ForwardN = 51.5;   //!< [N]
-inline constexpr Scalar kT200ReverseN = 39.9;   //!< [N]
-inline constexpr Scalar kT200Deadband = 0.07;   //!< [-]
+inline constexpr Scalar kT200ForwardN = 51.5;  //!< [N]
+inline constexpr Scalar kT200ReverseN = 39.9;  //!< [N]
+inline constexpr Scalar kT200Deadband = 0.07;  //!< [-]
 
 /// BlueROV2 Heavy geometry (von Benzon et al. 2022 Table A1 via npsauv.md §9.2), body FRD about CO.
 inline ThrusterLayout blueRov2Heavy(ThrustCurveKind curve = ThrustCurveKind::kT200) {
   const Scalar h = 1.0 / std::sqrt(2.0);
-  const Vector3 pos[8] = {{0.156, 0.111, 0.085},  {0.156, -0.111, 0.085}, {-0.156, 0.111, 0.085},
+  const Vector3 pos[8] = {{0.156, 0.111, 0.085},   {0.156, -0.111, 0.085}, {-0.156, 0.111, 0.085},
                           {-0.156, -0.111, 0.085}, {0.12, 0.218, 0.0},     {0.12, -0.218, 0.0},
                           {-0.12, 0.218, 0.0},     {-0.12, -0.218, 0.0}};
-  const Vector3 dir[8] = {{h, -h, 0.0},         {h, h, 0.0},          {-h, -h, 0.0},        {-h, h, 0.0},
-                          {0.0, 0.0, -1.0},     {0.0, 0.0, -1.0},     {0.0, 0.0, -1.0},     {0.0, 0.0, -1.0}};
+  const Vector3 dir[8] = {{h, -h, 0.0},     {h, h, 0.0},      {-h, -h, 0.0},    {-h, h, 0.0},
+                          {0.0, 0.0, -1.0}, {0.0, 0.0, -1.0}, {0.0, 0.0, -1.0}, {0.0, 0.0, -1.0}};
   ThrusterLayout l;
   l.count = 8;
   for (int i = 0; i < 8; ++i) {
@@ -52,8 +52,8 @@ inline ThrusterLayout quadraticHeavy() {
 inline ThrusterLayout sixThrusterCube() {
   ThrusterLayout l;
   l.count = 6;
-  const Vector3 pos[6] = {{0.0, 0.2, 0.0}, {0.0, -0.2, 0.0}, {0.2, 0.0, 0.0},
-                          {-0.2, 0.0, 0.0}, {0.0, 0.2, 0.0}, {0.2, 0.0, 0.0}};
+  const Vector3 pos[6] = {{0.0, 0.2, 0.0},  {0.0, -0.2, 0.0}, {0.2, 0.0, 0.0},
+                          {-0.2, 0.0, 0.0}, {0.0, 0.2, 0.0},  {0.2, 0.0, 0.0}};
   const Vector3 dir[6] = {{1, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
   for (int i = 0; i < 6; ++i) {
     ThrusterParams& t = l.thrusters[static_cast<std::size_t>(i)];

@@ -23,7 +23,7 @@
 #endif
 
 namespace {
-std::atomic<long> g_allocations{0};   // test-only counters (mutable globals are fine outside the core)
+std::atomic<long> g_allocations{0};  // test-only counters (mutable globals are fine outside the core)
 std::atomic<bool> g_counting{false};
 void count() {
   if (g_counting.load(std::memory_order_relaxed)) {
@@ -65,7 +65,9 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) noexcept
   *out = __libc_memalign(alignment, size);
   return *out == nullptr ? 12 /* ENOMEM */ : 0;
 }
-void free(void* p) noexcept { __libc_free(p); }
+void free(void* p) noexcept {
+  __libc_free(p);
+}
 }
 #endif
 

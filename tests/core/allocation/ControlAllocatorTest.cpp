@@ -23,15 +23,17 @@ namespace {
 
 constexpr double kLimitSlackN = 1e-12;  //!< round-off allowed on a limit [N]
 
-double maxAbs(const Vector6& v) { return v.cwiseAbs().maxCoeff(); }
+double maxAbs(const Vector6& v) {
+  return v.cwiseAbs().maxCoeff();
+}
 
 /// Counts of AllocationMethod values, printed with the test figures.
 struct MethodCounts {
   std::array<int, 6> n{};
   void add(AllocationMethod m) { ++n[static_cast<std::size_t>(m)]; }
   void print(std::ostream& os) const {
-    os << " [unconstrained " << n[1] << ", redistributed " << n[2] << ", scaled " << n[3]
-       << ", rpi-best " << n[4] << ", clipped " << n[5] << "]";
+    os << " [unconstrained " << n[1] << ", redistributed " << n[2] << ", scaled " << n[3] << ", rpi-best "
+       << n[4] << ", clipped " << n[5] << "]";
   }
 };
 
@@ -71,7 +73,9 @@ struct LayoutCase {
   double rate_n_per_s;
 };
 
-void PrintTo(const LayoutCase& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const LayoutCase& c, std::ostream* os) {
+  *os << c.name;
+}
 
 std::vector<LayoutCase> layouts() {
   return {{"BlueRov2HeavyT200", test::blueRov2Heavy(), 0.0},
@@ -127,8 +131,8 @@ TEST_P(AllocatorLayouts, FeasibleWrenchIsMetExactly) {
 // Large random wrenches: limits are never exceeded and the direction error is never worse than clipping.
 TEST_P(AllocatorLayouts, SaturationRespectsLimitsAndNeverLosesToClipping) {
   std::mt19937_64 rng(777);
-  std::uniform_real_distribution<double> force(-400.0, 400.0);   // [N], well beyond ~180 N attainable
-  std::uniform_real_distribution<double> moment(-40.0, 40.0);    // [N m]
+  std::uniform_real_distribution<double> force(-400.0, 400.0);  // [N], well beyond ~180 N attainable
+  std::uniform_real_distribution<double> moment(-40.0, 40.0);   // [N m]
   int better = 0;
   int saturated = 0;
   double mean_ours = 0.0;
@@ -344,7 +348,7 @@ TEST(ControlAllocator, ThrusterRemovalKeepsFeasibleWrenchAndReenableRestores) {
     EXPECT_LT((back.command - original.command).cwiseAbs().maxCoeff(), 1e-12) << failed;
   }
   EXPECT_EQ(a.activeCount(), 8);
-  a.setThrusterEnabled(8, false);   // out of range: ignored
+  a.setThrusterEnabled(8, false);  // out of range: ignored
   a.setThrusterEnabled(-1, false);
   EXPECT_EQ(a.activeCount(), 8);
 }

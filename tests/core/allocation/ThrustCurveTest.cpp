@@ -92,13 +92,13 @@ TEST_P(CurveRoundTrip, DeadbandAsymmetryAndSign) {
   EXPECT_GT(std::abs(thrustToCommand(p, -1e-300)), c.deadband);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Curves, CurveRoundTrip,
-    ::testing::Values(CurveCase{ThrustCurveKind::kQuadratic, 40.0, 25.0, 0.0, 1.0},
-                      CurveCase{ThrustCurveKind::kQuadratic, 40.0, 25.0, 0.05, -1.0},
-                      CurveCase{ThrustCurveKind::kT200, 51.5, 39.9, 0.07, 1.0},   // uf-mil/mil2 #570
-                      CurveCase{ThrustCurveKind::kT200, 51.5, 39.9, 0.07, -1.0},
-                      CurveCase{ThrustCurveKind::kT200, 30.4, 30.4 / 1.3, 0.0, 1.0}));
+INSTANTIATE_TEST_SUITE_P(Curves, CurveRoundTrip,
+                         ::testing::Values(CurveCase{ThrustCurveKind::kQuadratic, 40.0, 25.0, 0.0, 1.0},
+                                           CurveCase{ThrustCurveKind::kQuadratic, 40.0, 25.0, 0.05, -1.0},
+                                           CurveCase{ThrustCurveKind::kT200, 51.5, 39.9, 0.07,
+                                                     1.0},  // uf-mil/mil2 #570
+                                           CurveCase{ThrustCurveKind::kT200, 51.5, 39.9, 0.07, -1.0},
+                                           CurveCase{ThrustCurveKind::kT200, 30.4, 30.4 / 1.3, 0.0, 1.0}));
 
 TEST(ThrustCurve, QuadraticIsKnn) {
   const ThrusterParams p = makeParams(ThrustCurveKind::kQuadratic, 40.0, 25.0, 0.0, 1.0);

@@ -52,9 +52,9 @@ TEST(ThrusterEffectiveness, ColumnsBeyondCountAreZero) {
 TEST(ThrusterEffectiveness, MaskedRank) {
   const EffectivenessMatrix b = buildEffectiveness(test::blueRov2Heavy());
   EXPECT_EQ(effectivenessRank(b, firstThrustersMask(8)), 6);
-  EXPECT_EQ(effectivenessRank(b, firstThrustersMask(8) & ~1U), 6);           // any one removed
-  EXPECT_EQ(effectivenessRank(b, 0x0FU), 3);                                 // horizontals: X Y N
-  EXPECT_EQ(effectivenessRank(b, 0xF0U), 3);                                 // verticals: Z K M
+  EXPECT_EQ(effectivenessRank(b, firstThrustersMask(8) & ~1U), 6);  // any one removed
+  EXPECT_EQ(effectivenessRank(b, 0x0FU), 3);                        // horizontals: X Y N
+  EXPECT_EQ(effectivenessRank(b, 0xF0U), 3);                        // verticals: Z K M
   EXPECT_EQ(effectivenessRank(b, 0U), 0);
   EXPECT_EQ(firstThrustersMask(3), 0x7U);
 }

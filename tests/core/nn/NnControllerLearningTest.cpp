@@ -28,11 +28,11 @@ RunResult run(ControllerMode mode) {
   NnController c;
   c.init(p);
 
-  const Vector6 mass = (Vector6() << 100.0, 100.0, 100.0, 20.0, 20.0, 20.0).finished();      // [kg, kg m²]
-  const Vector6 damping = (Vector6() << 50.0, 50.0, 50.0, 10.0, 10.0, 10.0).finished();    // [N s/m, …]
+  const Vector6 mass = (Vector6() << 100.0, 100.0, 100.0, 20.0, 20.0, 20.0).finished();  // [kg, kg m²]
+  const Vector6 damping = (Vector6() << 50.0, 50.0, 50.0, 10.0, 10.0, 10.0).finished();  // [N s/m, …]
   const Vector6 disturbance = (Vector6() << 300.0, -200.0, 150.0, 10.0, -5.0, 8.0).finished();  // [N, N m]
-  constexpr Scalar kDt = 0.001;       // [s]
-  constexpr int kSteps = 30000;       // 30 s
+  constexpr Scalar kDt = 0.001;                                                                 // [s]
+  constexpr int kSteps = 30000;                                                                 // 30 s
   constexpr Scalar kOmega = 0.3;      // [rad/s] reference frequency
   constexpr Scalar kAmplitude = 2.0;  // [m]
 

@@ -25,20 +25,33 @@ void* countedAlloc(std::size_t size) {
 }
 }  // namespace
 
-void* operator new(std::size_t size) { return countedAlloc(size); }
-void* operator new[](std::size_t size) { return countedAlloc(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void* operator new(std::size_t size) {
+  return countedAlloc(size);
+}
+void* operator new[](std::size_t size) {
+  return countedAlloc(size);
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}
 
 namespace auv::core {
 namespace {
 
 template <typename M>
-constexpr bool kFixed = M::RowsAtCompileTime != Eigen::Dynamic && M::ColsAtCompileTime != Eigen::Dynamic;
-static_assert(kFixed<NnWMatrix> && kFixed<NnVMatrix> && kFixed<NnInputBarVector> && kFixed<NnHiddenBarVector> &&
-              kFixed<NnInputVector> && kFixed<NnHiddenVector> && kFixed<Vector6>);
+constexpr bool kFixed = M::RowsAtCompileTime != Eigen::Dynamic&& M::ColsAtCompileTime != Eigen::Dynamic;
+static_assert(kFixed<NnWMatrix> && kFixed<NnVMatrix> && kFixed<NnInputBarVector> &&
+              kFixed<NnHiddenBarVector> && kFixed<NnInputVector> && kFixed<NnHiddenVector> &&
+              kFixed<Vector6>);
 
 TEST(NnControllerNoHeapTest, CounterSeesAnAllocation) {
   g_allocations = 0;

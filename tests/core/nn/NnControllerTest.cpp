@@ -620,7 +620,8 @@ TEST(NnControllerTest, BiasRowOfVUpdatesWithUnitInputAndOnlyHiddenRowsOfWFeedBac
     EXPECT_NEAR(c.v()(0, h) - v0(0, h), dv0, 1e-12 * std::abs(dv0) + 1e-16) << "h = " << h;
     // Every other input row is the same increment times x̄_i (κ = 0).
     for (int i = 1; i < kIn; ++i) {
-      EXPECT_NEAR(c.v()(i, h) - v0(i, h), xb[static_cast<std::size_t>(i)] * dv0, 1e-12 * std::abs(dv0) + 1e-15);
+      EXPECT_NEAR(c.v()(i, h) - v0(i, h), xb[static_cast<std::size_t>(i)] * dv0,
+                  1e-12 * std::abs(dv0) + 1e-15);
     }
   }
 }

@@ -1,5 +1,5 @@
-// NnInertiaScaleTest.cpp — the per-DOF inertia scale S of NnParams.hpp: τ_η = S·(f̂ + Kv r + robust r), with the
-// tuning laws untouched (they act on r), so S = 1 is the paper literally and S only rescales the output.
+// NnInertiaScaleTest.cpp — the per-DOF inertia scale S of NnParams.hpp: τ_η = S·(f̂ + Kv r + robust r), with
+// the tuning laws untouched (they act on r), so S = 1 is the paper literally and S only rescales the output.
 #include <gtest/gtest.h>
 
 #include "core/nn/NnController.hpp"
@@ -34,7 +34,8 @@ TEST(NnInertiaScaleTest, ScalesTheEarthFixedWrenchPerDofAndLeavesLearningUnchang
     const ControllerOutput a = unit.step(s.ref, s.meas);
     const ControllerOutput b = scaled.step(s.ref, s.meas);
     for (int i = 0; i < kDof; ++i) {
-      EXPECT_NEAR(b.tau_earth[i], p.inertia_scale[i] * a.tau_earth[i], 1e-9 * std::abs(b.tau_earth[i]) + 1e-12);
+      EXPECT_NEAR(b.tau_earth[i], p.inertia_scale[i] * a.tau_earth[i],
+                  1e-9 * std::abs(b.tau_earth[i]) + 1e-12);
     }
     EXPECT_EQ(a.filtered_error, b.filtered_error);
   }

@@ -17,14 +17,16 @@ namespace {
 std::vector<std::string> readLines(const std::string& path) {
   std::ifstream in(path);
   std::vector<std::string> lines;
-  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  for (std::string l; std::getline(in, l);)
+    lines.push_back(l);
   return lines;
 }
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
   std::stringstream ss(line);
-  for (std::string f; std::getline(ss, f, ',');) out.push_back(f);
+  for (std::string f; std::getline(ss, f, ',');)
+    out.push_back(f);
   return out;
 }
 

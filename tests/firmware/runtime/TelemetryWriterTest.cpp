@@ -34,7 +34,8 @@ TEST(TelemetryWriter, WritesEveryPushedRowOnceAndInOrder) {
       } else {
         ++dropped;  // the loop's behaviour: count, never wait
       }
-      if (k % 1000U == 0U) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      if (k % 1000U == 0U)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
   });
   producer.join();

@@ -87,7 +87,7 @@ TEST(RealtimeSetup, FifoThreadRunsAtTheRequestedPriorityOrSaysWhyNot) {
 
 TEST(RealtimeSetup, UnusableSettingsDegradeWithAMessage) {
   RealtimeThreadOptions options;
-  options.fifo_priority = 1000;  // outside 1..99
+  options.fifo_priority = 1000;   // outside 1..99
   options.cpu = CPU_SETSIZE + 5;  // no such CPU
   Observed seen;
   const RealtimeThreadStart start = RealtimeSetup::startThread(options, observe, &seen);

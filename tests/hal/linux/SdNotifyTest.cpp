@@ -69,7 +69,8 @@ class Listener {
 
 std::string tempSocketPath() {
   const char* dir = std::getenv("TMPDIR");
-  return std::string(dir != nullptr ? dir : "/tmp") + "/sdnotify_test_" + std::to_string(::getpid()) + ".sock";
+  return std::string(dir != nullptr ? dir : "/tmp") + "/sdnotify_test_" + std::to_string(::getpid()) +
+         ".sock";
 }
 
 TEST(SdNotify, SendsEachMessageAsOneDatagramToAFilesystemSocket) {

@@ -3,6 +3,7 @@
 // between two threads, the figure rt-and-can.md §6 quotes for UML (≈ 165 µs).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
@@ -10,7 +11,6 @@
 #include <sstream>
 #include <string>
 #include <thread>
-#include <unistd.h>
 #include <vector>
 
 #include "hal/linux/MonotonicClock.hpp"
@@ -159,7 +159,8 @@ TEST_F(SocketCanInteropTest, MeasureRoundTripBetweenTwoThreads) {
   int lost = 0;
   for (int i = 0; i < kRounds; ++i) {
     const std::uint64_t t0 = clock.nowNs();
-    ASSERT_EQ(main_port.send(makeFrame(0x100U, 8U, false, false, static_cast<std::uint8_t>(i))), IoResult::kOk);
+    ASSERT_EQ(main_port.send(makeFrame(0x100U, 8U, false, false, static_cast<std::uint8_t>(i))),
+              IoResult::kOk);
     CanFrame reply;
     if (receiveWithin(main_port, reply, std::chrono::milliseconds(1000)) != IoResult::kOk) {
       ++lost;
@@ -172,11 +173,14 @@ TEST_F(SocketCanInteropTest, MeasureRoundTripBetweenTwoThreads) {
   echo.join();
   ASSERT_FALSE(rtt_us.empty());
   std::sort(rtt_us.begin(), rtt_us.end());
-  const auto at = [&](double q) { return rtt_us[static_cast<std::size_t>(q * static_cast<double>(rtt_us.size() - 1U))]; };
-  std::printf("round trip over %s (%s), %zu rounds: min %.0f us, median %.0f us, p99 %.0f us, max %.0f us, "
-              "lost %d\n",
-              ifname_.c_str(), test::insideUml() ? "UML guest" : "host", rtt_us.size(), rtt_us.front(), at(0.5),
-              at(0.99), rtt_us.back(), lost);
+  const auto at = [&](double q) {
+    return rtt_us[static_cast<std::size_t>(q * static_cast<double>(rtt_us.size() - 1U))];
+  };
+  std::printf(
+      "round trip over %s (%s), %zu rounds: min %.0f us, median %.0f us, p99 %.0f us, max %.0f us, "
+      "lost %d\n",
+      ifname_.c_str(), test::insideUml() ? "UML guest" : "host", rtt_us.size(), rtt_us.front(), at(0.5),
+      at(0.99), rtt_us.back(), lost);
   RecordProperty("rtt_median_us", static_cast<int>(at(0.5)));
   RecordProperty("rtt_p99_us", static_cast<int>(at(0.99)));
   EXPECT_EQ(lost, 0) << "every ping must come back (no timing asserted)";

@@ -119,10 +119,10 @@ TEST_F(SocketCanPortTest, ClassicOnlyPortRefusesFdAndDoesNotSeeFdFrames) {
 }
 
 TEST_F(SocketCanPortTest, InvalidFramesAreRefusedBeforeTheKernel) {
-  EXPECT_EQ(a_.send(makeFrame(0x800U, 1U)), IoResult::kError);         // > 11 bits, not extended
+  EXPECT_EQ(a_.send(makeFrame(0x800U, 1U)), IoResult::kError);                    // > 11 bits, not extended
   EXPECT_EQ(a_.send(makeFrame(0x20000000U, 1U, false, true)), IoResult::kError);  // > 29 bits
-  EXPECT_EQ(a_.send(makeFrame(0x10U, 9U)), IoResult::kError);          // classic > 8 bytes
-  EXPECT_EQ(a_.send(makeFrame(0x10U, 13U, true)), IoResult::kError);   // not an FD length
+  EXPECT_EQ(a_.send(makeFrame(0x10U, 9U)), IoResult::kError);                     // classic > 8 bytes
+  EXPECT_EQ(a_.send(makeFrame(0x10U, 13U, true)), IoResult::kError);              // not an FD length
   EXPECT_EQ(a_.diagnostics().tx_invalid, 4U);
   EXPECT_TRUE(a_.status().link_up);
   CanFrame got;
@@ -131,9 +131,9 @@ TEST_F(SocketCanPortTest, InvalidFramesAreRefusedBeforeTheKernel) {
 
 TEST_F(SocketCanPortTest, FiltersPassOnlyOurIds) {
   const std::vector<CanIdFilter> filters{
-      {0x100U, 0x7F0U, false},             // 0x100…0x10F, standard only
-      {0x18FF0010U, 0x1FFFFFFFU, true},    // one extended id
-      {0x7E0U, 0x7FFU, false},             // end marker
+      {0x100U, 0x7F0U, false},           // 0x100…0x10F, standard only
+      {0x18FF0010U, 0x1FFFFFFFU, true},  // one extended id
+      {0x7E0U, 0x7FFU, false},           // end marker
   };
   SocketCanConfig config = defaultConfig(ifname_);
   config.filters = filters;
@@ -142,14 +142,14 @@ TEST_F(SocketCanPortTest, FiltersPassOnlyOurIds) {
 
   test::RawPeer peer(ifname_);
   ASSERT_TRUE(peer.ok());
-  ASSERT_EQ(a_.send(makeFrame(0x105U, 2U)), IoResult::kOk);                  // pass
-  ASSERT_EQ(a_.send(makeFrame(0x205U, 2U)), IoResult::kOk);                  // other id
-  ASSERT_EQ(a_.send(makeFrame(0x105U, 2U, false, true)), IoResult::kOk);     // same number, 29-bit
+  ASSERT_EQ(a_.send(makeFrame(0x105U, 2U)), IoResult::kOk);                    // pass
+  ASSERT_EQ(a_.send(makeFrame(0x205U, 2U)), IoResult::kOk);                    // other id
+  ASSERT_EQ(a_.send(makeFrame(0x105U, 2U, false, true)), IoResult::kOk);       // same number, 29-bit
   ASSERT_EQ(a_.send(makeFrame(0x18FF0010U, 5U, false, true)), IoResult::kOk);  // pass
   ASSERT_EQ(a_.send(makeFrame(0x18FF0011U, 5U, false, true)), IoResult::kOk);  // other extended
-  ASSERT_EQ(a_.send(makeFrame(0x10FU, 64U, true)), IoResult::kOk);           // pass (FD)
-  ASSERT_TRUE(peer.sendRaw(0x101U | CAN_RTR_FLAG, {}, 0U));                  // RTR never matches
-  ASSERT_EQ(a_.send(makeFrame(0x7E0U, 1U)), IoResult::kOk);                  // marker
+  ASSERT_EQ(a_.send(makeFrame(0x10FU, 64U, true)), IoResult::kOk);             // pass (FD)
+  ASSERT_TRUE(peer.sendRaw(0x101U | CAN_RTR_FLAG, {}, 0U));                    // RTR never matches
+  ASSERT_EQ(a_.send(makeFrame(0x7E0U, 1U)), IoResult::kOk);                    // marker
 
   std::vector<std::uint32_t> ids;
   for (int i = 0; i < 10; ++i) {

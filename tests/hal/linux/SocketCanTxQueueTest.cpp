@@ -38,9 +38,15 @@ BurstResult burst(SocketCanPort& port, std::uint32_t count, bool fd = false) {
   BurstResult r;
   for (std::uint32_t i = 0U; i < count; ++i) {
     switch (port.send(makeFrame(0x200U, fd ? 64U : 8U, fd, false, static_cast<std::uint8_t>(i)))) {
-      case IoResult::kOk: ++r.ok; break;
-      case IoResult::kWouldBlock: ++r.would_block; break;
-      case IoResult::kError: ++r.error; break;
+      case IoResult::kOk:
+        ++r.ok;
+        break;
+      case IoResult::kWouldBlock:
+        ++r.would_block;
+        break;
+      case IoResult::kError:
+        ++r.error;
+        break;
     }
   }
   return r;
@@ -140,7 +146,8 @@ TEST_F(SocketCanTxQueueTest, FullQdiscDropsWithEnobufsAndCounts) {
   constexpr std::uint32_t kBurst = 400U;
   const BurstResult r = burst(sender_, kBurst);
   std::printf("tbf queue of 100 frames, burst of %u: %u ok, %u dropped, last errno %d (%s)\n", kBurst, r.ok,
-              r.would_block, sender_.diagnostics().last_errno, std::strerror(sender_.diagnostics().last_errno));
+              r.would_block, sender_.diagnostics().last_errno,
+              std::strerror(sender_.diagnostics().last_errno));
   EXPECT_EQ(r.error, 0U) << "a full queue is not an error";
   EXPECT_GT(r.would_block, 0U);
   EXPECT_GT(r.ok, 0U);

@@ -38,15 +38,15 @@ inline bool shell(const std::string& command) {
 }
 
 /// Skip (on a shared host interface without privileges) or fail (inside UML) when `command` fails.
-#define AUV_REQUIRE_SHELL(command)                                               \
-  do {                                                                           \
-    const std::string auv_cmd_ = (command);                                      \
-    if (!::auv::hal::linux_backend::test::shell(auv_cmd_)) {                     \
-      if (::auv::hal::linux_backend::test::insideUml()) {                        \
-        FAIL() << "set-up command failed: " << auv_cmd_;                         \
-      }                                                                          \
-      GTEST_SKIP() << "needs CAP_NET_ADMIN / tools on this host: " << auv_cmd_;  \
-    }                                                                            \
+#define AUV_REQUIRE_SHELL(command)                                              \
+  do {                                                                          \
+    const std::string auv_cmd_ = (command);                                     \
+    if (!::auv::hal::linux_backend::test::shell(auv_cmd_)) {                    \
+      if (::auv::hal::linux_backend::test::insideUml()) {                       \
+        FAIL() << "set-up command failed: " << auv_cmd_;                        \
+      }                                                                         \
+      GTEST_SKIP() << "needs CAP_NET_ADMIN / tools on this host: " << auv_cmd_; \
+    }                                                                           \
   } while (false)
 
 /// Receive one data frame, waiting at most `timeout` (error frames are consumed on the way).
@@ -62,8 +62,8 @@ inline IoResult receiveWithin(SocketCanPort& port, CanFrame& frame,
     if (left <= std::chrono::nanoseconds(0)) {
       break;
     }
-    static_cast<void>(
-        port.waitReadable(static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(left).count())));
+    static_cast<void>(port.waitReadable(
+        static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(left).count())));
   }
   return IoResult::kWouldBlock;
 }

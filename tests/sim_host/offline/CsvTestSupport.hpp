@@ -1,6 +1,6 @@
-// CsvTestSupport.hpp — small helpers for the closed-loop tests: load a scenario or fail the test, read a whole
-// file, a temp path, split a CSV into a header and numeric rows, find a column. Test-only (heap and iostreams
-// are fine here).
+// CsvTestSupport.hpp — small helpers for the closed-loop tests: load a scenario or fail the test, read a
+// whole file, a temp path, split a CSV into a header and numeric rows, find a column. Test-only (heap and
+// iostreams are fine here).
 #pragma once
 
 #include <cmath>

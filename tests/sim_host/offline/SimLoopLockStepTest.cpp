@@ -74,7 +74,8 @@ class LossyPort final : public hal::CanPort {
 /// The "firmware process": one controller-node iteration per wait, with its own 1 ms iteration clock.
 class FirmwareInTheWait final : public BusWaiter {
  public:
-  FirmwareInTheWait(hal::InProcessBus& bus, app::ControllerNode* node, telemetry::TelemetryCsv* csv, FakeClock& clock)
+  FirmwareInTheWait(hal::InProcessBus& bus, app::ControllerNode* node, telemetry::TelemetryCsv* csv,
+                    FakeClock& clock)
       : bus_(&bus), node_(node), csv_(csv), clock_(&clock) {}
   bool waitReadable(std::uint64_t timeout_ns) override {
     if (node_ != nullptr) {
@@ -127,7 +128,8 @@ LoopRun runLoop(const Scenario& sc, const std::string& plant_csv, const std::str
   app::CoreControlLaw law;
   EXPECT_TRUE(law.init(sc.core, sc.firmware.initial_eta));
   app::ControllerNode node(fw_port, law, sc.firmware.nodeConfig(config::LoopTiming::kLockStep));
-  telemetry::TelemetryCsv telemetry(fw_csv, sc.core.thrusters.count, sc.dt(), sc.firmware.telemetry_every, true);
+  telemetry::TelemetryCsv telemetry(fw_csv, sc.core.thrusters.count, sc.dt(), sc.firmware.telemetry_every,
+                                    true);
   EXPECT_TRUE(telemetry.ok());
   PlantCsv csv(plant_csv, sim.thrusterCount(), sc.dt(), sc.firmware.telemetry_every);
   FakeClock clock;
@@ -161,8 +163,10 @@ TEST(SimLoopLockStepTest, PlantAndFirmwareCsvEqualTheOfflineRunByteForByte) {
   EXPECT_EQ(r.summary.operator_frames, 2U);
   const std::string plant_off = slurp(off.plant_csv);
   EXPECT_GT(plant_off.size(), 10000U);
-  EXPECT_TRUE(plant_off == slurp(dir + "/sim_plant.csv")) << "auv_sim's loop and auv_offline disagree (plant)";
-  EXPECT_TRUE(slurp(off.fw_csv) == slurp(dir + "/fw.csv")) << "auv_sim's loop and auv_offline disagree (firmware)";
+  EXPECT_TRUE(plant_off == slurp(dir + "/sim_plant.csv"))
+      << "auv_sim's loop and auv_offline disagree (plant)";
+  EXPECT_TRUE(slurp(off.fw_csv) == slurp(dir + "/fw.csv"))
+      << "auv_sim's loop and auv_offline disagree (firmware)";
   std::filesystem::remove_all(dir);
 }
 

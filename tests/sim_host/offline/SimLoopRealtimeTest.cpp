@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 
 #include "app/ControlLaw.hpp"
@@ -15,8 +15,8 @@
 #include "hal/inproc/InProcessPort.hpp"
 #include "sim_host/can/SimLoop.hpp"
 #include "sim_host/offline/OfflineRun.hpp"
-#include "sim_host/offline/Scenario.hpp"
 #include "sim_host/offline/PlantCsv.hpp"
+#include "sim_host/offline/Scenario.hpp"
 #include "sim_host/offline/SimNode.hpp"
 #include "tests/sim_host/offline/CsvTestSupport.hpp"
 

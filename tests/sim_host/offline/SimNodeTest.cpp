@@ -115,8 +115,8 @@ TEST_F(SimNodeTest, LockStepReceiveAppliesOnlyTheFirstAnswerToThisTick) {
   SimNode sim(sc_, *plant_, sim_port_);
   sim.publish(7U);
   static_cast<void>(fwReceivesAll());
-  sendCmd(6U, protocol::ThrusterReadiness::kEngaged, 0.5);   // late answer to the previous tick
-  sendCmd(6U, protocol::ThrusterReadiness::kStandby, 0.0);   // Standby between samples
+  sendCmd(6U, protocol::ThrusterReadiness::kEngaged, 0.5);  // late answer to the previous tick
+  sendCmd(6U, protocol::ThrusterReadiness::kStandby, 0.0);  // Standby between samples
   EXPECT_FALSE(sim.receive(7U));
   EXPECT_EQ(sim.lastCommand().maxCoeff(), 0.0);
   sendCmd(7U, protocol::ThrusterReadiness::kEngaged, 0.25);  // the answer
@@ -128,8 +128,8 @@ TEST_F(SimNodeTest, LockStepReceiveAppliesOnlyTheFirstAnswerToThisTick) {
   EXPECT_NEAR(sim.lastCommand()[0], 0.25, 1e-4);
   EXPECT_EQ(sim.stats().commands_applied, 1U);
   EXPECT_EQ(sim.stats().ignored_commands, 3U);
-  EXPECT_FALSE(sim.receive(8U));  // the next tick starts unanswered
-  sendCmd(8U, protocol::ThrusterReadiness::kStandby, 0.9);   // Standby answer: zero thrust
+  EXPECT_FALSE(sim.receive(8U));                            // the next tick starts unanswered
+  sendCmd(8U, protocol::ThrusterReadiness::kStandby, 0.9);  // Standby answer: zero thrust
   EXPECT_TRUE(sim.receive(8U));
   EXPECT_EQ(sim.lastCommand().cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(sim.stats().standby_commands, 1U);

@@ -6,9 +6,9 @@
 // pvalloc and free, forwards each to glibc's own implementation (__libc_*: no dlsym, so no allocation inside
 // the allocator), and counts an allocating call (every one but free) when the calling thread's name
 // (prctl PR_GET_NAME, read on each call: the name changes while the thread runs and may be set any way) is
-// the one in $AUV_ALLOC_THREAD (default `auv_fw_loop`). operator new reaches malloc, so C++ allocations count.
-// At exit (a destructor; the program must return from main or call exit) it writes, to the file named by
-// $AUV_ALLOC_REPORT, `key=value` lines:
+// the one in $AUV_ALLOC_THREAD (default `auv_fw_loop`). operator new reaches malloc, so C++ allocations
+// count. At exit (a destructor; the program must return from main or call exit) it writes, to the file named
+// by $AUV_ALLOC_REPORT, `key=value` lines:
 //   thread=<name>  allocs=<allocating calls from that thread>  frees=<free calls from it>
 //   malloc= calloc= realloc= reallocarray= aligned_alloc= posix_memalign= memalign= valloc= pvalloc= (per
 //   function, that thread)  total_allocs=<allocating calls from every thread>
@@ -49,8 +49,9 @@ enum Fn : int {
   kPvalloc,
   kFnCount
 };
-constexpr const char* kFnNames[kFnCount] = {"malloc",         "calloc",   "realloc", "reallocarray", "aligned_alloc",
-                                            "posix_memalign", "memalign", "valloc",  "pvalloc"};
+constexpr const char* kFnNames[kFnCount] = {"malloc",       "calloc",        "realloc",
+                                            "reallocarray", "aligned_alloc", "posix_memalign",
+                                            "memalign",     "valloc",        "pvalloc"};
 
 std::atomic<unsigned long> g_fn[kFnCount];
 std::atomic<unsigned long> g_frees{0UL};

@@ -74,7 +74,8 @@ int main() {
     return 2;
   }
   std::printf(
-      "allocs=12\nfrees=12\nmalloc=4\ncalloc=1\nrealloc=1\nreallocarray=1\naligned_alloc=1\nposix_memalign=1\n"
+      "allocs=12\nfrees=12\nmalloc=4\ncalloc=1\nrealloc=1\nreallocarray=1\naligned_alloc=1\nposix_memalign="
+      "1\n"
       "memalign=1\nvalloc=1\npvalloc=1\n");
   return 0;
 }

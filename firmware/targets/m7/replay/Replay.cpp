@@ -126,7 +126,7 @@ ReplayResult runReplay(app::ControlLaw& law, const core::ThrusterLayout& layout,
   protocol::AliveCounter nav_counter;
   protocol::AliveCounter op_counter;
   protocol::AliveCounter esc_counter;
-  core::ThrusterVector thrust = core::ThrusterVector::Zero();  // what the thrusters produce [N]
+  core::ThrusterVector thrust = core::ThrusterVector::Zero();       // what the thrusters produce [N]
   const double dt_s = static_cast<double>(kReplayPeriodNs) * 1e-9;  // [s]
   bool every_step_answered = true;
   app::LoopTiming timing;
@@ -170,7 +170,8 @@ ReplayResult runReplay(app::ControlLaw& law, const core::ThrusterLayout& layout,
     if (armed) {
       ++result.armed_steps;
       if (node_counter != nullptr) {
-        account(cost, result.node_timing.node_ticks, result.node_timing.node_total, result.node_timing.node_max);
+        account(cost, result.node_timing.node_ticks, result.node_timing.node_total,
+                result.node_timing.node_max);
       }
     }
 
@@ -184,7 +185,8 @@ ReplayResult runReplay(app::ControlLaw& law, const core::ThrusterLayout& layout,
     if (got && cmd.readiness == protocol::ThrusterReadiness::kEngaged) {
       for (int i = 0; i < layout.count; ++i) {
         const bool dead = esc_failed && ((kReplayEscFaultMask >> static_cast<unsigned>(i)) & 1U) != 0U;
-        thrust(i) = dead ? 0.0 : core::commandToThrust(layout.thrusters[static_cast<std::size_t>(i)], cmd.command(i));
+        thrust(i) =
+            dead ? 0.0 : core::commandToThrust(layout.thrusters[static_cast<std::size_t>(i)], cmd.command(i));
       }
       tau = b * thrust;
     }

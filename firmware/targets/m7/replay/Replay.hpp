@@ -24,8 +24,8 @@
 
 namespace auv::m7 {
 
-inline constexpr int kReplaySteps = 2000;       //!< 2 s of the 1 kHz loop (ours: long enough to arm and adapt)
-inline constexpr int kReplayRecordEvery = 10;   //!< one table row per 10 steps (keeps the table ~20 KB)
+inline constexpr int kReplaySteps = 2000;      //!< 2 s of the 1 kHz loop (ours: long enough to arm and adapt)
+inline constexpr int kReplayRecordEvery = 10;  //!< one table row per 10 steps (keeps the table ~20 KB)
 inline constexpr int kReplayRows = kReplaySteps / kReplayRecordEvery;
 inline constexpr std::uint32_t kReplayArmStep = 50U;  //!< Arm at 50 ms, as auv_sim's operator (README)
 inline constexpr std::uint64_t kReplayPeriodNs = 1'000'000U;  //!< 1 kHz (controller dt_s = 0.001 s)
@@ -38,14 +38,14 @@ inline constexpr std::uint32_t kReplayEscEvery = 10U;  //!< EscFeedback period [
 
 /// One recorded row: what the node sent and where the plant was, after step `step`.
 struct ReplayRow {
-  std::uint32_t step = 0U;       //!< loop iteration = NavState tick [1 ms]
-  std::uint8_t state = 0U;       //!< app::SupervisorState after the tick
-  std::uint8_t readiness = 0U;   //!< protocol::ThrusterReadiness of the ThrusterCmd sent
+  std::uint32_t step = 0U;      //!< loop iteration = NavState tick [1 ms]
+  std::uint8_t state = 0U;      //!< app::SupervisorState after the tick
+  std::uint8_t readiness = 0U;  //!< protocol::ThrusterReadiness of the ThrusterCmd sent
   std::array<std::int16_t, core::kMaxThrusters> wire{};  //!< ThrusterCmd command fields [1/32767]
-  std::array<double, core::kMaxThrusters> command{};     //!< NodeTelemetry::command (gated law output) [-1, 1]
-  double w_norm = 0.0;           //!< ‖Ŵ‖_F after the step [-]
-  double v_norm = 0.0;           //!< ‖V̂‖_F after the step [-]
-  std::array<double, core::kDof> eta{};  //!< plant pose after the step [m, m, m, rad, rad, rad]
+  std::array<double, core::kMaxThrusters> command{};  //!< NodeTelemetry::command (gated law output) [-1, 1]
+  double w_norm = 0.0;                                //!< ‖Ŵ‖_F after the step [-]
+  double v_norm = 0.0;                                //!< ‖V̂‖_F after the step [-]
+  std::array<double, core::kDof> eta{};               //!< plant pose after the step [m, m, m, rad, rad, rad]
 };
 
 using ReplayTable = std::array<ReplayRow, static_cast<std::size_t>(kReplayRows)>;
@@ -55,14 +55,14 @@ using CycleCounter = std::uint32_t (*)();
 
 /// Cost of the steps the law actually ran (armed), in counter units (instructions on the M7 image).
 struct ReplayTiming {
-  std::uint32_t law_steps = 0U;      //!< core steps measured
-  std::uint64_t law_total = 0U;      //!< Σ per core step (ControlCore::step through the law)
-  std::uint32_t law_max = 0U;        //!< worst core step
-  std::uint32_t resets = 0U;         //!< law resets measured (ControlCore::init on arming)
-  std::uint32_t reset_max = 0U;      //!< worst reset
-  std::uint32_t node_ticks = 0U;     //!< node iterations measured (armed ones)
-  std::uint64_t node_total = 0U;     //!< Σ per ControllerNode::tick (drain, supervisor, law, encode, send)
-  std::uint32_t node_max = 0U;       //!< worst node iteration
+  std::uint32_t law_steps = 0U;   //!< core steps measured
+  std::uint64_t law_total = 0U;   //!< Σ per core step (ControlCore::step through the law)
+  std::uint32_t law_max = 0U;     //!< worst core step
+  std::uint32_t resets = 0U;      //!< law resets measured (ControlCore::init on arming)
+  std::uint32_t reset_max = 0U;   //!< worst reset
+  std::uint32_t node_ticks = 0U;  //!< node iterations measured (armed ones)
+  std::uint64_t node_total = 0U;  //!< Σ per ControllerNode::tick (drain, supervisor, law, encode, send)
+  std::uint32_t node_max = 0U;    //!< worst node iteration
 };
 
 /// The firmware's law (the control core), as app::CoreControlLaw, for images without a heap:
@@ -85,7 +85,8 @@ class ReplayCoreLaw final : public app::ControlLaw {
     faulted_ = mask;
     core_.setDisabledThrusters(faulted_);
   }
-  [[nodiscard]] const core::CoreOutput& step(const core::Measurement& measurement, std::uint64_t tick) override;
+  [[nodiscard]] const core::CoreOutput& step(const core::Measurement& measurement,
+                                             std::uint64_t tick) override;
   [[nodiscard]] const ReplayTiming& timing() const { return timing_; }
   ReplayTiming& timing() { return timing_; }
 
@@ -144,10 +145,10 @@ struct FixedPlant {
 
 /// Outcome of runReplay.
 struct ReplayResult {
-  bool ok = false;                 //!< the node armed and every step got its ThrusterCmd
-  std::uint32_t armed_steps = 0U;  //!< steps the node was armed
+  bool ok = false;                   //!< the node armed and every step got its ThrusterCmd
+  std::uint32_t armed_steps = 0U;    //!< steps the node was armed
   std::uint32_t status_frames = 0U;  //!< ControllerStatus frames the node sent
-  ReplayTiming node_timing{};      //!< node_* fields filled (armed iterations)
+  ReplayTiming node_timing{};        //!< node_* fields filled (armed iterations)
 };
 
 /// Receives each recorded row (kReplayRows per run, in step order); `context` is the caller's.

@@ -9,6 +9,7 @@
 
 namespace auv::m7 {
 
+// clang-format off
 // NOLINTBEGIN(readability-magic-numbers)
 /// Firmware "npsauv_paper": the control core's parameters.
 inline core::CoreParams replayCoreParams() {
@@ -130,5 +131,6 @@ inline app::ControllerNodeConfig replayNodeConfig() {
   return n;
 }
 // NOLINTEND(readability-magic-numbers)
+// clang-format on
 
 }  // namespace auv::m7
