@@ -124,7 +124,8 @@ std::string paramsHeader(const config::FirmwareConfig& fw) {
   s += std::string("  n.lock_step = ") + (n.lock_step ? "true" : "false") + ";\n";
   s += integer("n.status_every", n.status_every, "U");
   s += integer("n.esc_timeout_ns", static_cast<long long>(n.esc_timeout_ns), "U");
-  s += "  return n;\n}\n// NOLINTEND(readability-magic-numbers)\n// clang-format on\n\n}  // namespace auv::m7\n";
+  s += "  return n;\n}\n// NOLINTEND(readability-magic-numbers)\n// clang-format on\n\n}  // namespace "
+       "auv::m7\n";
   return s;
 }
 
