@@ -1,8 +1,8 @@
-// OceanCurrent.hpp — the water current the plant sees (SPEC §3): constant, or slowly varying with a
-// first-order Gauss–Markov process on speed and direction (Fossen 2021 §10.3, ocean currents: V̇_c + μ V_c = w
-// with V_min ≤ V_c ≤ V_max; here mean-reverting around a mean speed/direction), seeded and bounded. Outputs
-// both the NED vector (BlueRov2Heavy) and MSS's (V_c, β_Vc, w_c) form, NpsCurrent (NPS AUV model). Note: MSS
-// applies w_c along BODY z, the NED vector puts it along NED down; equal when level.
+// OceanCurrent.hpp — the water current the plant sees (docs/simulator.md §4): constant, or slowly varying
+// with a first-order Gauss–Markov process on speed and direction (Fossen 2021 §10.3, ocean currents: V̇_c + μ
+// V_c = w with V_min ≤ V_c ≤ V_max; here mean-reverting around a mean speed/direction), seeded and bounded.
+// Outputs both the NED vector (BlueRov2Heavy) and MSS's (V_c, β_Vc, w_c) form, NpsCurrent (NPS AUV model).
+// Note: MSS applies w_c along BODY z, the NED vector puts it along NED down; equal when level.
 #pragma once
 
 #include <cstdint>

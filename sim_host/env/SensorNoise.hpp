@@ -1,5 +1,5 @@
-// SensorNoise.hpp — what the navigation source adds to the true state (SPEC §3): per-DOF Gaussian white
-// noise and a constant bias on η and ν, seeded and reproducible (own PRNG, GaussianRng).
+// SensorNoise.hpp — what the navigation source adds to the true state (docs/simulator.md §4): per-DOF
+// Gaussian white noise and a constant bias on η and ν, seeded and reproducible (own PRNG, GaussianRng).
 #pragma once
 
 #include <cstdint>

@@ -1,6 +1,6 @@
-// ComputedTorque.hpp — the simulator-only baseline (SPEC §2.1): computed-torque control with the EXACT plant
-// model (mass matrix, every hull term, the true current). It shows the best any controller could do with
-// perfect knowledge, to put the NN's and the PD's errors in scale. Never part of the firmware.
+// ComputedTorque.hpp — the simulator-only baseline (docs/nn-controller.md §8): computed-torque control with
+// the EXACT plant model (mass matrix, every hull term, the true current). It shows the best any controller
+// could do with perfect knowledge, to put the NN's and the PD's errors in scale. Never part of the firmware.
 //
 // Law (earth-fixed error e = ηd − η, roll/yaw wrapped; ė = η̇d − J(η)ν):
 //   η̈_cmd = η̈d + 2Λė + Λ²e                      (critically damped error dynamics, poles at −Λ)

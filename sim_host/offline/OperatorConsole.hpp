@@ -1,7 +1,8 @@
-// OperatorConsole.hpp — the simulator standing in for the operator's console (SPEC §5 arming): it sends
-// EStopArm Disarm at tick 0 and Arm at the arm tick, each exactly once, so the firmware sees the arm edge
-// (Disarm followed later by Arm) that it requires. Part of the simulator's publish step: the frames go out
-// before that tick's NavState, so a lock-step controller reads them together with the sample.
+// OperatorConsole.hpp — the simulator standing in for the operator's console (docs/architecture.md §7,
+// arming): it sends EStopArm Disarm at tick 0 and Arm at the arm tick, each exactly once, so the firmware
+// sees the arm edge (Disarm followed later by Arm) that it requires. Part of the simulator's publish step:
+// the frames go out before that tick's NavState, so a lock-step controller reads them together with the
+// sample.
 #pragma once
 
 #include <cstdint>

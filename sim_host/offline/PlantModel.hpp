@@ -38,7 +38,7 @@ class PlantModel {
   [[nodiscard]] virtual Vector6 etaDot(const Vector6& eta, const Vector6& nu) const = 0;
 };
 
-/// NPS AUV II wrench form (reference/npsauv.md §7). `corrected` selects the variant.
+/// NPS AUV II wrench form (docs/nps-auv-model.md §7). `corrected` selects the variant.
 [[nodiscard]] std::unique_ptr<PlantModel> makeNpsAuvPlant(NpsVariant variant);
 /// BlueROV2 Heavy with von Benzon et al. 2022 parameters.
 [[nodiscard]] std::unique_ptr<PlantModel> makeBlueRov2HeavyPlant();

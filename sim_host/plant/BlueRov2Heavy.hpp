@@ -1,6 +1,6 @@
 // BlueRov2Heavy.hpp — 6-DOF rigid-body + hydrodynamic model of the BlueROV2 Heavy (von Benzon et al.
-// 2022), the second, real vehicle of the plant simulator (SPEC §3, reference/npsauv.md §9.2). Same call
-// shape as the NPS AUV model so the closed loop treats both alike.
+// 2022), the second, real vehicle of the plant simulator (docs/simulator.md §1, docs/bluerov2-heavy.md §2).
+// Same call shape as the NPS AUV model so the closed loop treats both alike.
 //
 // Equations of motion (Fossen 2021, Handbook of Marine Craft Hydrodynamics and Motion Control, 2nd ed.,
 // Ch. 3, 6 and §10.3; body frame at CO, CG at CO):

@@ -16,7 +16,7 @@ core::ThrusterLayout blueRov2HeavyLayout() {
   const Scalar vx = brh::kVerticalX_m;
   const Scalar vy = brh::kVerticalY_m;
   const Scalar vz = brh::kVerticalZ_m;
-  // reference/npsauv.md §9.2: positions (body FRD) and positive-command directions.
+  // docs/bluerov2-heavy.md §2.5: positions (body FRD) and positive-command directions.
   const Vector3 positions[brh::kThrusterCount] = {
       {hx, hy, hz}, {hx, -hy, hz}, {-hx, hy, hz}, {-hx, -hy, hz},  // T1…T4
       {vx, vy, vz}, {vx, -vy, vz}, {-vx, vy, vz}, {-vx, -vy, vz},  // T5…T8

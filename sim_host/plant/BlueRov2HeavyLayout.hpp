@@ -1,6 +1,6 @@
-// BlueRov2HeavyLayout.hpp — the BlueROV2 Heavy thruster layout (8 × Blue Robotics T200, reference/npsauv.md
-// §9.2) as a core::ThrusterLayout, so tests and the simulator's defaults need no config file. The TOML file
-// in config/vehicles/ (written separately) must carry the same numbers.
+// BlueRov2HeavyLayout.hpp — the BlueROV2 Heavy thruster layout (8 × Blue Robotics T200,
+// docs/bluerov2-heavy.md §2.5) as a core::ThrusterLayout, so tests and the simulator's defaults need no
+// config file. The TOML file in config/vehicles/ (written separately) must carry the same numbers.
 #pragma once
 
 #include "core/Types.hpp"
@@ -22,15 +22,15 @@ inline constexpr Scalar kHorizontalZ_m = 0.085;
 inline constexpr Scalar kVerticalX_m = 0.12;
 inline constexpr Scalar kVerticalY_m = 0.218;
 inline constexpr Scalar kVerticalZ_m = 0.0;
-/// T200 polynomial at full command, F(±1) = ±30.4 N (von Benzon 2022; reference/allocation.md). [N]
+/// T200 polynomial at full command, F(±1) = ±30.4 N (von Benzon 2022; docs/allocation.md §6). [N]
 inline constexpr Scalar kT200MaxThrust_n = 30.4;
 
 }  // namespace bluerov2heavy
 
 /// 8 thrusters, T200 curve (symmetric polynomial, no extra deadband, direction_sign +1: the positive
-/// directions of §9.2 are encoded in `direction`), no rate limit. Max thrust ±30.4 N = F_vB(±1) as in §9.2
-/// (core::commandToThrust normalises the T200 polynomial by its peak, so command ±1 gives exactly this).
-/// B follows from core::buildEffectiveness(layout).
+/// directions of docs/bluerov2-heavy.md §2.5 are encoded in `direction`), no rate limit. Max thrust ±30.4 N =
+/// F_vB(±1) as in docs/bluerov2-heavy.md §2.6 (core::commandToThrust normalises the T200 polynomial by its
+/// peak, so command ±1 gives exactly this). B follows from core::buildEffectiveness(layout).
 [[nodiscard]] core::ThrusterLayout blueRov2HeavyLayout();
 
 }  // namespace auv::sim

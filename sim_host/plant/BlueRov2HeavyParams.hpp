@@ -2,7 +2,7 @@
 // BlueROV2 Heavy (8 × T200) as identified by von Benzon et al. 2022 (JMSE 10(12):1898, Table A1), so that
 // the plant model (BlueRov2Heavy) and a config loader share one set of named, sourced numbers.
 //
-// Source of every number below: reference/npsauv.md §9.2, read from ViktorNfa/bluerov2_dynamics
+// Source of every number below: docs/bluerov2-heavy.md §2, read from ViktorNfa/bluerov2_dynamics
 // @aafc093b (`fossen/BlueROV2_wrench.py` for the signs), cross-checked with AndreasKing-Goks/0_THESIS
 // `RESULTS/Util/BlueROV2_param.m` @a3a33472. Hydrodynamic derivatives use Fossen's sign convention:
 // added-mass and damping derivatives are NEGATIVE (a force opposing the motion).

@@ -1,5 +1,5 @@
 // NpsAuv.cpp — see NpsAuv.hpp. Fin/propeller wrench tau_control transcribed from npsauv.m @736a3d1
-// (reference §5.1–§5.3) in MSS's operation order; hull terms from NpsAuvHull.
+// (docs/nps-auv-model.md §5.1–§5.3) in MSS's operation order; hull terms from NpsAuvHull.
 #include "sim_host/plant/NpsAuv.hpp"
 
 #include <algorithm>
@@ -59,7 +59,7 @@ State17 NpsAuv::derivative(const State17& x, const Input5& ui, const NpsCurrent&
   const Scalar r4 = s.r4;
   constexpr Scalar L = np::kLength_m;
 
-  // Propulsion and propeller-ratio term epsilon (uses absolute u, reference §5.2).
+  // Propulsion and propeller-ratio term epsilon (uses absolute u, docs/nps-auv-model.md §5.2).
   const Scalar prop = np::kPropRatio * n_p / (u + np::kEpsProp);
   const Scalar x_prop = np::kCd0 * (std::abs(prop) * prop - 1.0);
   const Scalar ct = np::kThrustCoef * std::pow(L, 2.0) * std::abs(prop) * prop / 2.0;

@@ -14,9 +14,9 @@ class NpsAuv {
   explicit NpsAuv(const NpsAuvConfig& config = {});
 
   /// ẋ = f(x, ui, current) exactly as npsauv.m (kMss) or with the documented fixes (kCorrected).
-  /// Kept as coded in both variants (reference §5.1, §5.2, §6 item 3): the actuator state is clamped only
-  /// where it is used (the state itself is not bounded), surge resistance is r2·Cd0·u_r² (wrong sign when
-  /// backing), the propulsion terms use absolute u with the 1e-10 guard (finite at u = 0 without
+  /// Kept as coded in both variants (docs/nps-auv-model.md §5.1, §5.2, §6 item 3): the actuator state is
+  /// clamped only where it is used (the state itself is not bounded), surge resistance is r2·Cd0·u_r² (wrong
+  /// sign when backing), the propulsion terms use absolute u with the 1e-10 guard (finite at u = 0 without
   /// current, but they blow up near u = 0 with a current), sign(0) = 0. Attitude rates use
   /// core::eulerRateTransform, whose |cos θ| floor (1e-6) only differs from MSS Tzyx within ~1e-6 rad of
   /// θ = ±90°, where MSS itself errors or returns ~1e6-scale rates. O(1), no allocation.

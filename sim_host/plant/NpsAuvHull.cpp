@@ -40,7 +40,7 @@ NpsAuvHull::NpsAuvHull(const NpsAuvConfig& config) : config_(config) {
   scaling_.r5 = half_rho * std::pow(np::kLength_m, 5.0);
   scaling_.m_prime = scaling_.mass_kg / scaling_.r3;
 
-  // M = MRB + MA (reference §4). I_g is used as the CO inertia (no parallel-axis term), as coded.
+  // M = MRB + MA (docs/nps-auv-model.md §4). I_g is used as the CO inertia (no parallel-axis term), as coded.
   const Scalar mass = scaling_.mass_kg;
   core::Matrix3 inertia;
   inertia << np::kIx_kgm2, -np::kIxy_kgm2, -np::kIxz_kgm2,  //
@@ -144,7 +144,7 @@ Vector6 NpsAuvHull::hydrodynamic(const Vector6& nu_r) const {
 
   // Heave rigid-body term. MSS-now (2024 rewrite, 84819e0a) adds it with '+'; Fossen's heave equation
   // m[ẇ − uq + vp − zG(p²+q²) + xG(pr − q̇) + yG(qr + ṗ)] = Z puts it on the RHS with '−' (GNC-1994 and
-  // MSS-legacy have '−'). Reference §6 item 1.
+  // MSS-legacy have '−'). docs/nps-auv-model.md §6 item 1.
   const Scalar z_hydro = r2 * (np::kZw * w_r * u_r + np::kZvv * sq(v_r)) +
                          r3 * (np::kZq * u_r * q + np::kZvp * v_r * p + np::kZvr * v_r * r) +
                          r4 * (np::kZpp * sq(p) + np::kZpr * p * r + np::kZrr * sq(r));
@@ -159,7 +159,7 @@ Vector6 NpsAuvHull::hydrodynamic(const Vector6& nu_r) const {
                      mass * (yG * (v_r * p - u_r * q) - zG * (u_r * r - w_r * p));
 
   // Pitch gyroscopic term. −(ω × I_g ω)_y = +(Iz − Ix)·p·r on the RHS; MSS-now codes '−(Iz−Ix) p r'
-  // (same 2024 transcription slip; GNC-1994/legacy have '+'). Reference §6 item 2.
+  // (same 2024 transcription slip; GNC-1994/legacy have '+'). docs/nps-auv-model.md §6 item 2.
   const Scalar gyro_sign = corrected ? 1.0 : -1.0;
   const Scalar m_h = r3 * (np::kMuw * u_r * w_r + np::kMvv * sq(v_r)) +
                      r4 * (np::kMuq * u_r * q + np::kMvp * v_r * p + np::kMvr * v_r * r) +

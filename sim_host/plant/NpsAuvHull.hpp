@@ -33,7 +33,7 @@ class NpsAuvHull {
     Vector6 hydrostatic;   //!< −g(η)
   };
 
-  /// Body-frame current and its time derivative term Dnu_c (reference §1).
+  /// Body-frame current and its time derivative term Dnu_c (docs/nps-auv-model.md §1).
   struct BodyCurrent {
     Vector3 velocity_mps;  //!< [m/s] (u_c, v_c, w_c)
     Vector6 nu_c_dot;      //!< [m/s², rad/s²] Dnu_c = [v_c·r, −u_c·r, 0, 0, 0, 0]

@@ -7,7 +7,7 @@
 //  - Fossen's MSS, cybergalactic/MSS `CRAFT/AUV/models/npsauv.m` @ 736a3d128ccd5ecb3736eba231bbf046de7bdafa
 //    (file content b2fca185f357769b7e02ae444458a9cbc51389f1, 2025-06-05 "Corrected the sign of Cz"):
 //    the values as coded, lines 106-113 (physical) and the derivative table that follows.
-//  - Project digest: shared/reference/npsauv.md §2 (physical), §3 (derivatives), §5 (propulsion/cross-flow).
+//  - Project digest: docs/nps-auv-model.md §2 (physical), §3 (derivatives), §5 (propulsion/cross-flow).
 // The hydrodynamic derivatives are nondimensional (prime system, Fossen 2021 App. D.2) and identical in
 // every code version (GNC-1994, MSS-legacy, MSS-now).
 #pragma once
@@ -18,7 +18,7 @@ namespace auv::sim::npsauv {
 
 using core::Scalar;
 
-// ---- Physical parameters (MSS-now npsauv.m; reference §2) -------------------------------------------
+// ---- Physical parameters (MSS-now npsauv.m; docs/nps-auv-model.md §2) --------------------------------
 inline constexpr Scalar kLength_m = 5.3;           //!< [m] hull length L
 inline constexpr Scalar kGravity_mps2 = 9.81;      //!< [m/s²] g (legacy 9.8)
 inline constexpr Scalar kRho_kgpm3 = 1025.0;       //!< [kg/m³] sea water (legacy 1000)

@@ -16,14 +16,14 @@ using State17 = Eigen::Matrix<Scalar, 17, 1>;
 using Input5 = Eigen::Matrix<Scalar, 5, 1>;
 
 /// Ocean current as MSS npsauv.m takes it: horizontal speed/direction in NED and a heave component that
-/// is applied directly in BODY z (roll/pitch ignored, reference §1 and §6 item 4).
+/// is applied directly in BODY z (roll/pitch ignored, docs/nps-auv-model.md §1 and §6 item 4).
 struct NpsCurrent {
   Scalar speed_mps{0.0};      //!< [m/s] Vc
   Scalar direction_rad{0.0};  //!< [rad] βVc, NED direction the current flows towards
   Scalar heave_mps{0.0};      //!< [m/s] w_c, body z
 };
 
-/// Which NPS AUV II equations to use (reference §6).
+/// Which NPS AUV II equations to use (docs/nps-auv-model.md §6).
 enum class NpsVariant : std::uint8_t {
   kMss,        //!< Exactly MSS npsauv.m @736a3d1, quirks included (Z_h and M_h signs, Cm, u_r² drag).
   kCorrected,  //!< Z_h rigid-body sign and M_h gyroscopic sign fixed; Cm quirk fixed unless disabled.
@@ -35,7 +35,7 @@ struct NpsAuvConfig {
   /// kCorrected: pitch cross-flow moment as the moment of the heave strip force, +ρ/2 Σ dxL·D·w_l·xL/Ucf
   /// with w_l = w_r − xL·q, instead of MSS's −ρ/2 Σ dxL·D·(w_r + xL·q)·xL/Ucf. Default on: the
   /// corrected model's heave force and pitch moment then come from one strip load (both forms agree for
-  /// pure w or pure q and differ only in the w–q cross-coupling; reference §5.4, §6 item 3).
+  /// pure w or pure q and differ only in the w–q cross-coupling; docs/nps-auv-model.md §5.4, §6 item 3).
   bool fix_crossflow_pitch{true};
 };
 

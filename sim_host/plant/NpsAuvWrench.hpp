@@ -1,12 +1,13 @@
 // NpsAuvWrench.hpp — the NPS AUV II "controlled by forces and moments" (the seed paper's simulation,
-// reference §7): 12 states (η, ν), a generalized force τ ∈ R⁶ at CO applied directly to the same hull as
-// NpsAuv (same M, X_h..N_h, cross-flow, restoring, same variant switch), without the fin/propeller model.
+// docs/nps-auv-model.md §7): 12 states (η, ν), a generalized force τ ∈ R⁶ at CO applied directly to the same
+// hull as NpsAuv (same M, X_h..N_h, cross-flow, restoring, same variant switch), without the fin/propeller
+// model.
 //
 // Hull resistance: in npsauv.m the only surge resistance lives inside the propulsion term
 // (r2·u_r²·Xprop = thrust − r2·Cd0·u_r²). Dropping tau_control would leave surge undamped, so this
 // form keeps X_res = −r2·Cd0·u_r·|u_r| = −55.425·u_r·|u_r| [N] (equals MSS's zero-thrust resistance for
-// u_r > 0, and opposes motion when backing; reference §7). The epsilon terms (Zqn, Mqn, Kpn, …) vanish at
-// the self-propulsion point and are not kept. Steady surge under τ_X: u = sqrt(τ_X/55.425).
+// u_r > 0, and opposes motion when backing; docs/nps-auv-model.md §7). The epsilon terms (Zqn, Mqn, Kpn, …)
+// vanish at the self-propulsion point and are not kept. Steady surge under τ_X: u = sqrt(τ_X/55.425).
 //
 // ν̇ = Dnu_c + M⁻¹(τ + X_res + hull terms) is affine in τ with slope M⁻¹, so a computed-torque law is
 // τ = M·(ν̇_des − nuDot(η, ν, 0, c)).

@@ -1,6 +1,6 @@
 // Rk4.hpp — classic fixed-step 4th-order Runge–Kutta for fixed-size Eigen state vectors, used by the
-// plant simulators (SPEC §3: RK4 at ≥ 1 kHz with configurable sub-steps). Header-only, no heap: the
-// stages are fixed-size temporaries. The callable is f(t, x) → ẋ with the same fixed-size type as x.
+// plant simulators (docs/simulator.md §2: RK4 at ≥ 1 kHz with configurable sub-steps). Header-only, no heap:
+// the stages are fixed-size temporaries. The callable is f(t, x) → ẋ with the same fixed-size type as x.
 #pragma once
 
 #include <Eigen/Core>

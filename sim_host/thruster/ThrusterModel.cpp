@@ -11,7 +11,7 @@ namespace auv::sim {
 namespace {
 
 // von Benzon et al. 2022 thruster dynamics K(s) = (b1 s + b0)/(s³ + a2 s² + a1 s + a0)
-// (ViktorNfa/bluerov2_dynamics @aafc093b `fossen/thrust_dynamics.m`; reference/npsauv.md §9.2).
+// (ViktorNfa/bluerov2_dynamics @aafc093b `fossen/thrust_dynamics.m`; docs/bluerov2-heavy.md §2.6).
 constexpr Scalar kB1 = 6136.0;    //!< [1/s²]
 constexpr Scalar kB0 = 108700.0;  //!< [1/s³]
 constexpr Scalar kA2 = 89.0;      //!< [1/s]

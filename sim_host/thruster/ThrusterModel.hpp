@@ -1,8 +1,8 @@
-// ThrusterModel.hpp — one thruster + ESC as the simulator sees it (SPEC §3): the normalised command from
-// the bus → static thrust through core::commandToThrust (the same curve the allocator inverts, so both agree
-// exactly: deadband, forward/reverse asymmetry, saturation by clamping the command to [−1, 1]) → thrust
-// dynamics → thrust [N] along the thruster's `direction`. ESC failsafe: without a fresh command for longer
-// than command_timeout_s the target thrust is zero.
+// ThrusterModel.hpp — one thruster + ESC as the simulator sees it (docs/simulator.md §3): the normalised
+// command from the bus → static thrust through core::commandToThrust (the same curve the allocator inverts,
+// so both agree exactly: deadband, forward/reverse asymmetry, saturation by clamping the command to [−1, 1])
+// → thrust dynamics → thrust [N] along the thruster's `direction`. ESC failsafe: without a fresh command for
+// longer than command_timeout_s the target thrust is zero.
 #pragma once
 
 #include <cstdint>
@@ -19,7 +19,7 @@ enum class ThrusterDynamics : std::uint8_t {
   kFirstOrder,  //!< τ Ṫ + T = T_target, exact zero-order-hold discretisation
   /// K(s) = (6136 s + 108700)/(s³ + 89 s² + 9258 s + 108700) from T_target to T (unit DC gain), as used by
   /// von Benzon et al. 2022 (ViktorNfa/bluerov2_dynamics @aafc093b `fossen/thrust_dynamics.m`, source
-  /// uncited there; reference/npsauv.md §9.2). Exact zero-order-hold discretisation (matrix exponential).
+  /// uncited there; docs/bluerov2-heavy.md §2.6). Exact zero-order-hold discretisation (matrix exponential).
   kThirdOrderVonBenzon,
 };
 

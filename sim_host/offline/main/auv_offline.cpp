@@ -1,9 +1,9 @@
-// auv_offline.cpp — the offline closed loop (SPEC §3): runs a scenario's controllers (nn, pd, ct) on the
-// plant, faster than real time, through the CAN codec and the firmware's controller node in lock-step;
-// writes <out>/<controller>.csv (every signal), for nn and pd also <out>/<controller>_fw.csv (the firmware's
-// telemetry, byte-comparable with auv_fw --telemetry) and <out>/<controller>_plant.csv (byte-comparable with
-// auv_sim --plant-csv), and <out>/metrics.md, and prints the metrics table. Exit 0 on success, 1 on a bad
-// scenario (every error printed with file, key and reason), 2 on a run failure.
+// auv_offline.cpp — the offline closed loop (docs/simulator.md §5): runs a scenario's controllers (nn, pd,
+// ct) on the plant, faster than real time, through the CAN codec and the firmware's controller node in
+// lock-step; writes <out>/<controller>.csv (every signal), for nn and pd also <out>/<controller>_fw.csv (the
+// firmware's telemetry, byte-comparable with auv_fw --telemetry) and <out>/<controller>_plant.csv
+// (byte-comparable with auv_sim --plant-csv), and <out>/metrics.md, and prints the metrics table. Exit 0 on
+// success, 1 on a bad scenario (every error printed with file, key and reason), 2 on a run failure.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // BlueRov2HeavyLayoutTest.cpp — the default BlueROV2 Heavy thruster layout reproduces the geometry and the
-// effectiveness-matrix moment rows of reference/npsauv.md §9.2 and the T200 full-command thrust.
+// effectiveness-matrix moment rows of docs/bluerov2-heavy.md §2.5 and the T200 full-command thrust.
 #include "sim_host/plant/BlueRov2HeavyLayout.hpp"
 
 #include <gtest/gtest.h>
@@ -17,7 +17,7 @@ TEST(BlueRov2HeavyLayout, GeometryMatchesReferenceMomentRows) {
   ASSERT_EQ(layout.count, 8);
   EXPECT_TRUE(core::layoutValid(layout));
   const core::EffectivenessMatrix b = core::buildEffectiveness(layout);
-  // reference/npsauv.md §9.2: (K, M, N) rows per thruster, rounded to 4 decimals there.
+  // docs/bluerov2-heavy.md §2.5: (K, M, N) rows per thruster, rounded to 4 decimals there.
   const Scalar kmn[8][3] = {{0.0601, 0.0601, -0.1888},   {-0.0601, 0.0601, 0.1888}, {0.0601, -0.0601, 0.1888},
                             {-0.0601, -0.0601, -0.1888}, {-0.218, 0.12, 0.0},       {0.218, 0.12, 0.0},
                             {-0.218, -0.12, 0.0},        {0.218, -0.12, 0.0}};

@@ -1,8 +1,8 @@
 // BlueRov2HeavyTest.cpp — checks the BlueROV2 Heavy plant against physics it must obey: M symmetric positive
-// definite with the §9.2 values, C(ν) skew-symmetric (no work done by Coriolis forces, so kinetic energy is
-// conserved without damping/restoring), damping dissipative, restoring = Fossen's hydrostatic wrench,
-// J(η) consistent with closed-form rigid motion, the current formulation equivalent to the absolute-velocity
-// one, and the ≈ 1 N heavy vehicle sinking at the rate (W − B) through M and D predict.
+// definite with the docs/bluerov2-heavy.md §2 values, C(ν) skew-symmetric (no work done by Coriolis forces,
+// so kinetic energy is conserved without damping/restoring), damping dissipative, restoring = Fossen's
+// hydrostatic wrench, J(η) consistent with closed-form rigid motion, the current formulation equivalent to
+// the absolute-velocity one, and the ≈ 1 N heavy vehicle sinking at the rate (W − B) through M and D predict.
 #include "sim_host/plant/BlueRov2Heavy.hpp"
 
 #include <gtest/gtest.h>
@@ -41,7 +41,7 @@ TEST(BlueRov2Heavy, MassMatrixIsSymmetricPositiveDefiniteWithTableValues) {
   EXPECT_TRUE(m.isApprox(m.transpose(), 0.0));
   const Eigen::LLT<Matrix6> llt(m);
   EXPECT_EQ(llt.info(), Eigen::Success);
-  // reference/npsauv.md §9.2: M = diag(19.86, 20.62, 32.18, 0.449, 0.365, 0.592).
+  // docs/bluerov2-heavy.md §2.2: M = diag(19.86, 20.62, 32.18, 0.449, 0.365, 0.592).
   Vector6 expected;
   expected << 19.86, 20.62, 32.18, 0.449, 0.365, 0.592;
   for (int i = 0; i < 6; ++i) {
@@ -125,7 +125,7 @@ TEST(BlueRov2Heavy, DampingIsDissipativeWithTableValues) {
   nu << 0.5, -0.2, 0.1, -0.3, 0.4, -0.6;
   const Matrix6 d = rov.damping(nu);
   Vector6 expected;
-  // −(X_u + X_|u|u |u|) … with reference/npsauv.md §9.2 values.
+  // −(X_u + X_|u|u |u|) … with docs/bluerov2-heavy.md §2.3 values.
   expected << 13.7 + 141.0 * 0.5, 217.0 * 0.2, 33.0 + 190.0 * 0.1, 1.19 * 0.3, 0.8 + 0.47 * 0.4, 1.5 * 0.6;
   for (int i = 0; i < 6; ++i) {
     EXPECT_NEAR(d(i, i), expected[i], 1e-12) << "DOF " << i;

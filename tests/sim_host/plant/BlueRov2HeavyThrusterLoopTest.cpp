@@ -54,7 +54,7 @@ TEST(BlueRov2HeavyThrusterLoop, SurgeWrenchThroughThrustersReachesTerminalSpeedL
     };
     x = rk4Step(f, now, x, dt);
   }
-  // −(X_u + X_|u|u u) u = X ⇒ 141 u² + 13.7 u − 20 = 0 (reference/npsauv.md §9.2).
+  // −(X_u + X_|u|u u) u = X ⇒ 141 u² + 13.7 u − 20 = 0 (docs/bluerov2-heavy.md §2.3).
   const Scalar u_terminal = (-13.7 + std::sqrt(13.7 * 13.7 + 4.0 * 141.0 * surge_n)) / (2.0 * 141.0);
   std::printf(
       "surge %.1f N through 8 T200: u = %.6f m/s (analytic %.6f), x = %.3f m, depth drift %.2e m, "

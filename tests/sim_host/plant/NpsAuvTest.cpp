@@ -1,5 +1,6 @@
 // NpsAuvTest.cpp — properties of the 17-state NPS AUV II beyond the golden rows: the mass matrix
-// (reference §4), and that kCorrected differs from kMss exactly by the documented fixes (reference §6).
+// (docs/nps-auv-model.md §4), and that kCorrected differs from kMss exactly by the documented fixes
+// (docs/nps-auv-model.md §6).
 #include "sim_host/plant/NpsAuv.hpp"
 
 #include <gtest/gtest.h>
@@ -68,7 +69,7 @@ TEST(NpsAuvTest, MassMatrixIsSymmetricPositiveDefinite) {
 }
 
 TEST(NpsAuvTest, MassMatrixMatchesReferencePrintout) {
-  // reference/npsauv.md §4 (printed to 6 significant digits; zeros are structural).
+  // docs/nps-auv-model.md §4 (printed to 6 significant digits; zeros are structural).
   Matrix6 printed;
   printed << 6023.30, 0, 0, 0, 332.049, 0,         //
       0, 9639.90, 0, -380.575, 0, -485.265,        //
@@ -196,7 +197,7 @@ TEST(NpsAuvTest, CrossflowPitchFixIsExactForPureQAndMatchesPredictionForCombined
 // ---- As-coded behaviour kept in both variants ------------------------------------------------------
 
 TEST(NpsAuvTest, SelfPropulsionPointIsAStraightLineEquilibrium) {
-  // prop = 0.012·n_p/u = 1 ⇒ Xprop = 0 and ε ≈ 0 (reference §5.2): u = 1.2566 m/s at 1000 rpm.
+  // prop = 0.012·n_p/u = 1 ⇒ Xprop = 0 and ε ≈ 0 (docs/nps-auv-model.md §5.2): u = 1.2566 m/s at 1000 rpm.
   State17 x = State17::Zero();
   x[16] = 1000.0;
   x[0] = 0.012 * 1000.0 / 60.0 * 2.0 * std::numbers::pi;

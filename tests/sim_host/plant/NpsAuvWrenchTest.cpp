@@ -1,5 +1,5 @@
-// NpsAuvWrenchTest.cpp — the forces-and-moments form (reference §7): equilibrium at rest, restoring,
-// the documented hull resistance (steady surge speed under constant thrust), affinity in τ (the
+// NpsAuvWrenchTest.cpp — the forces-and-moments form (docs/nps-auv-model.md §7): equilibrium at rest,
+// restoring, the documented hull resistance (steady surge speed under constant thrust), affinity in τ (the
 // computed-torque identity), kinematics and consistency with the 17-state model.
 #include "sim_host/plant/NpsAuvWrench.hpp"
 

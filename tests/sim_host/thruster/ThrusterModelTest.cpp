@@ -24,7 +24,7 @@ core::ThrusterParams t200() {
   return blueRov2HeavyLayout().thrusters[0];
 }
 
-/// Asymmetric quadratic thruster with a deadband (T200-like numbers of reference/allocation.md).
+/// Asymmetric quadratic thruster with a deadband (T200-like numbers of docs/allocation.md §6).
 core::ThrusterParams quadraticWithDeadband() {
   core::ThrusterParams p;
   p.curve = core::ThrustCurveKind::kQuadratic;
@@ -174,7 +174,7 @@ TEST(ThrusterModel, FirstOrderLagMatchesExponential) {
   }
 }
 
-// Reference K(s) = (6136 s + 108700)/(s³ + 89 s² + 9258 s + 108700) (reference/npsauv.md §9.2), realised
+// Reference K(s) = (6136 s + 108700)/(s³ + 89 s² + 9258 s + 108700) (docs/bluerov2-heavy.md §2.6), realised
 // here independently of the model, in observable canonical form: ẋ₁ = −a₂x₁ + x₂, ẋ₂ = −a₁x₁ + x₃ + b₁u,
 // ẋ₃ = −a₀x₁ + b₀u, y = x₁.
 using Vector3s = Eigen::Matrix<Scalar, 3, 1>;
