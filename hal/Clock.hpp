@@ -1,7 +1,7 @@
-// Clock.hpp — the HAL's time source (SPEC §4): a monotonic clock in nanoseconds and a sleep to an
+// Clock.hpp — the HAL's time source (docs/protocol.md §1): a monotonic clock in nanoseconds and a sleep to an
 // absolute deadline. The loop paces itself with `next += period; sleepUntil(next)`, never with relative
-// sleeps, so wake-up errors do not accumulate (rt-and-can.md §2). Backends: hal/linux (CLOCK_MONOTONIC);
-// a simulated clock for offline and lock-step runs can implement the same interface.
+// sleeps, so wake-up errors do not accumulate (docs/realtime-and-can.md §2). Backends: hal/linux
+// (CLOCK_MONOTONIC); a simulated clock for offline and lock-step runs can implement the same interface.
 #pragma once
 
 #include <cstdint>

@@ -1,8 +1,8 @@
-// Supervisor.hpp — the firmware's safety state machine (SPEC §5): boot → disarmed → armed → fault. It
-// decides, once per loop tick and before the law step, whether the law may run and whether thruster commands
-// may be Engaged; in every other case the commands are zero and Readiness is Standby. Pure and OS-free: time,
-// the navigation status, the operator command and the last step's health are passed in; no heap, no
-// exceptions, O(1) per tick. The firmware loop (auv_fw, offline runner) owns the call order:
+// Supervisor.hpp — the firmware's safety state machine (docs/architecture.md §7): boot → disarmed → armed →
+// fault. It decides, once per loop tick and before the law step, whether the law may run and whether thruster
+// commands may be Engaged; in every other case the commands are zero and Readiness is Standby. Pure and
+// OS-free: time, the navigation status, the operator command and the last step's health are passed in; no
+// heap, no exceptions, O(1) per tick. The firmware loop (auv_fw, offline runner) owns the call order:
 //   read frames → Supervisor::update(input) → law step only if run_law → gateCommand() → write.
 //
 // Rules (every transition is taken on the tick its condition is observed):
@@ -21,9 +21,9 @@
 //                        (CRC fine, a value out of range: the fixed-point wire's NaN) is NOT a fault by
 //                        itself: it is rejected, reported in `conditions` and does not refresh the navigation
 //                        age, so the law goes on with the last valid sample and invalid navigation that
-//                        persists faults as stale after nav_timeout_ns (issue 4: "rejected and counted,
-//                        tracking continues"; SPEC §5: invalid navigation → zero thrust within a bounded
-//                        time).
+//                        persists faults as stale after nav_timeout_ns (a bad sample is rejected and
+//                        counted and tracking continues, yet invalid navigation must reach zero thrust
+//                        within a bounded time; docs/architecture.md §7).
 //   any      → fault     on a new EStop command, the same tick. E-stop is not a separate state: it is fault
 //   with
 //                        kReasonEStop latched, left like every fault (Disarm, then an Arm edge).

@@ -1,6 +1,6 @@
-// SupervisorState.hpp — the vocabulary of the firmware's safety state machine (SPEC §5): its states and the
-// reason bits it reports. Kept apart from Supervisor.hpp so telemetry and tests can name states and reasons
-// without the class.
+// SupervisorState.hpp — the vocabulary of the firmware's safety state machine (docs/architecture.md §7): its
+// states and the reason bits it reports. Kept apart from Supervisor.hpp so telemetry and tests can name
+// states and reasons without the class.
 #pragma once
 
 #include <cstdint>

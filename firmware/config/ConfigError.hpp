@@ -1,6 +1,6 @@
 // ConfigError.hpp — one problem found in a configuration file: which file, which key, what is wrong.
-// The firmware refuses to start on any of them (SPEC §5), so every message must let a user fix the file
-// without reading the loader's source.
+// The firmware refuses to start on any of them (docs/architecture.md §6), so every message must let a user
+// fix the file without reading the loader's source.
 #pragma once
 
 #include <string>

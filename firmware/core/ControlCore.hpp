@@ -1,4 +1,4 @@
-// ControlCore.hpp — the whole control core as one pure step over explicit structs (SPEC §2):
+// ControlCore.hpp — the whole control core as one pure step over explicit structs (docs/architecture.md §5):
 //   measurement (decoded from the bus) → reference → NN controller → thruster allocation → commands.
 // Shared unchanged by the firmware binary, the simulators and the tests. No heap after init, no exceptions,
 // no OS headers; every loop inside is bounded by a compile-time size.

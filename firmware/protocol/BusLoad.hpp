@@ -1,5 +1,5 @@
-// BusLoad.hpp — worst-case frame durations and bus load, for the schedule check (SPEC §4: < 50 %).
-// 11-bit identifiers only. Bit counts (ISO 11898-1:2015):
+// BusLoad.hpp — worst-case frame durations and bus load, for the schedule check (docs/protocol.md §6: < 50
+// %). 11-bit identifiers only. Bit counts (ISO 11898-1:2015):
 //  Classic CAN: SOF..CRC = 34 + 8n bits are dynamically stuffed, worst case one stuff bit per 4 bits
 //  after the first 5: ⌊(34 + 8n − 1)/4⌋ (Davis, Burns, Bril, Lukkien 2007, Real-Time Systems 35:239);
 //  plus CRC delimiter, ACK slot + delimiter, EOF 7, intermission 3 = 13 → 8 bytes: 135 bits.

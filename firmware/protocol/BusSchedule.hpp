@@ -17,7 +17,7 @@ namespace auv::protocol {
 
 inline constexpr std::uint32_t kNominalBitrate_bps = 1'000'000U;  //!< arbitration phase [bit/s]
 inline constexpr std::uint32_t kDataBitrate_bps = 5'000'000U;     //!< CAN FD data phase, BRS [bit/s]
-inline constexpr double kMaxBusLoad = 0.5;                        //!< SPEC §4 budget [-]
+inline constexpr double kMaxBusLoad = 0.5;                        //!< budget, docs/protocol.md §6 [-]
 
 template <typename Codec>
 constexpr ScheduledFrame scheduled() {

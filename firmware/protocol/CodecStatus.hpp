@@ -1,5 +1,5 @@
 // CodecStatus.hpp — results of the frame encoders and decoders. Bad data from the bus is a counted
-// status, never an exception or an abort (STYLE lesson 11).
+// status, never an exception or an abort (docs/architecture.md §5).
 #pragma once
 
 #include <cstdint>

@@ -9,7 +9,7 @@
 
 namespace auv::protocol {
 
-/// DBC VAL_ table of ControllerStatus.State (SPEC §5: boot → disarmed → armed → fault).
+/// DBC VAL_ table of ControllerStatus.State (docs/architecture.md §7: boot → disarmed → armed → fault).
 enum class ControllerState : std::uint8_t {
   kBoot = 0,
   kDisarmed = 1,

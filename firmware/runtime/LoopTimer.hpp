@@ -1,7 +1,8 @@
-// LoopTimer.hpp — the free-running loop's pacing (SPEC §5, rt-and-can.md §2): absolute deadlines
-// t_k = t_0 + k·period, so wake-up errors never accumulate; a deadline that has already passed when the
-// previous iteration ends is skipped (the loop does not run twice to catch up) and counted as an overrun.
-// Pure arithmetic on times passed in (the clock is the caller's), so it is testable without sleeping.
+// LoopTimer.hpp — the free-running loop's pacing (docs/architecture.md §6.1, docs/realtime-and-can.md §2):
+// absolute deadlines t_k = t_0 + k·period, so wake-up errors never accumulate; a deadline that has already
+// passed when the previous iteration ends is skipped (the loop does not run twice to catch up) and counted as
+// an overrun. Pure arithmetic on times passed in (the clock is the caller's), so it is testable without
+// sleeping.
 #pragma once
 
 #include <cstdint>

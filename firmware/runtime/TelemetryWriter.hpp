@@ -1,6 +1,6 @@
-// TelemetryWriter.hpp — the non-real-time side of telemetry (SPEC §5): a normal-priority thread that drains
-// the loop's lock-free ring every 10 ms and writes the rows to the telemetry CSV. The loop never waits for
-// it; if it falls behind, the ring refuses rows and the loop counts them.
+// TelemetryWriter.hpp — the non-real-time side of telemetry (docs/architecture.md §6): a normal-priority
+// thread that drains the loop's lock-free ring every 10 ms and writes the rows to the telemetry CSV. The loop
+// never waits for it; if it falls behind, the ring refuses rows and the loop counts them.
 #pragma once
 
 #include <pthread.h>

@@ -1,5 +1,5 @@
-// RealtimeSetup.hpp — the real-time checklist of rt-and-can.md §2 as calls that report instead of fail:
-// lock memory (mlockall), start the loop thread with SCHED_FIFO (PTHREAD_EXPLICIT_SCHED, without which
+// RealtimeSetup.hpp — the real-time checklist of docs/realtime-and-can.md §2 as calls that report instead of
+// fail: lock memory (mlockall), start the loop thread with SCHED_FIFO (PTHREAD_EXPLICIT_SCHED, without which
 // the attributes are silently ignored) and pin it to a CPU. Each step returns whether it took effect and,
 // when it did not (no CAP_SYS_NICE / RLIMIT_RTPRIO, no CAP_IPC_LOCK / RLIMIT_MEMLOCK, CPU not allowed),
 // a one-line message the caller prints once as a warning. The library itself never prints.

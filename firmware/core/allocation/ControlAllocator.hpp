@@ -1,6 +1,7 @@
-// ControlAllocator.hpp — the solver half of thruster allocation (SPEC §2.3): body wrench τ → per-thruster
-// thrust within asymmetric and rate limits → ESC commands. Geometry comes from ThrusterEffectiveness,
-// curves from ThrustCurve. Fixed-size, no heap, bounded loops; the algorithm is described in the .cpp.
+// ControlAllocator.hpp — the solver half of thruster allocation (docs/allocation.md §3): body wrench τ →
+// per-thruster thrust within asymmetric and rate limits → ESC commands. Geometry comes from
+// ThrusterEffectiveness, curves from ThrustCurve. Fixed-size, no heap, bounded loops; the algorithm is
+// described in the .cpp.
 #pragma once
 
 #include <cstdint>

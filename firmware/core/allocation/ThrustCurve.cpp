@@ -1,5 +1,5 @@
 // ThrustCurve.cpp — static thrust curves (quadratic k|n|n and Blue Robotics T200) and their bounded
-// inverses. Model (SPEC §2.3):
+// inverses. Model (docs/allocation.md §5):
 //   * the command is clamped to [−1, 1]; a non-finite command gives 0 N;
 //   * deadband: |c| ≤ db gives 0 N; outside it the curve sees the rescaled command
 //     s = (|c| − db) / (1 − db) ∈ (0, 1], so thrust is continuous at the deadband edge (no thrust gap:
@@ -9,7 +9,7 @@
 //   * thrust along `direction` = direction_sign·P(c), so for direction_sign = −1 the achievable range along
 //     `direction` is [−max_fwd, +max_rev] instead of [−max_rev, +max_fwd].
 // Shapes: quadratic g(s) = s² (T = k|n|n with c = n/n_max); T200 g(s) = F_vB(min(s, s_pk)) / F_vB(s_pk),
-// F_vB the von Benzon et al. 2022 polynomial (reference/allocation.md). That polynomial is NOT monotonic on
+// F_vB the von Benzon et al. 2022 polynomial (docs/allocation.md §6). That polynomial is NOT monotonic on
 // [0, 1]: F_vB' < 0 for V > s_pk = 0.97166 (F_vB(s_pk) = 30.62 N > F_vB(1) = 30.4 N), a fit artefact near
 // full command. We take its monotone envelope (thrust saturates at the peak) and normalise by the peak so
 // that command ±1 gives exactly max_fwd / max_rev. Below s_pk, g = F_vB/30.62 (0.7 % below F_vB/30.4).
@@ -24,7 +24,7 @@ namespace auv::core {
 namespace {
 
 // von Benzon et al. 2022, T200 static thrust polynomial F(V) [N], V ∈ [−1, 1] normalised input
-// (reference/allocation.md; npsauv.md §9.2). Odd: only odd-power coefficients.
+// (docs/allocation.md §6; docs/bluerov2-heavy.md §2.6). Odd: only odd-power coefficients.
 constexpr Scalar kT200C9 = -140.3;
 constexpr Scalar kT200C7 = 389.9;
 constexpr Scalar kT200C5 = -404.1;

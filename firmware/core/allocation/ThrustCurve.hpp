@@ -1,4 +1,4 @@
-// ThrustCurve.hpp — the static thrust curve of one thruster and its inverse (SPEC §2.3):
+// ThrustCurve.hpp — the static thrust curve of one thruster and its inverse (docs/allocation.md §5):
 // normalised ESC command c ∈ [−1, 1] (what goes on the bus) ↔ thrust along the thruster's `direction` [N].
 // Shared by the allocator (inverse) and the simulator's thruster model (forward), so both agree exactly.
 // Deadband model, T200 shape (monotone envelope of the von Benzon polynomial) and sign conventions are

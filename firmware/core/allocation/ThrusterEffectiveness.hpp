@@ -1,6 +1,6 @@
-// ThrusterEffectiveness.hpp — the geometry half of allocation (SPEC §2.3): thruster positions and unit
-// directions in the body frame → effectiveness matrix B (wrench = B · thrust), and its rank over a subset
-// of thrusters. Kept apart from the solver (ControlAllocator) like PX4's ActuatorEffectiveness.
+// ThrusterEffectiveness.hpp — the geometry half of allocation (docs/allocation.md §2): thruster positions and
+// unit directions in the body frame → effectiveness matrix B (wrench = B · thrust), and its rank over a
+// subset of thrusters. Kept apart from the solver (ControlAllocator) like PX4's ActuatorEffectiveness.
 #pragma once
 
 #include <Eigen/SVD>

@@ -1,5 +1,5 @@
 // ThrusterParams.hpp — one thruster's geometry, limits and thrust curve, and a layout of up to
-// kMaxThrusters of them (SPEC §2.3). Geometry only: the solver lives in ControlAllocator.
+// kMaxThrusters of them (docs/allocation.md §2). Geometry only: the solver lives in ControlAllocator.
 #pragma once
 
 #include <array>
@@ -12,7 +12,7 @@ namespace auv::core {
 enum class ThrustCurveKind : std::uint8_t {
   kQuadratic,  //!< T = k_fwd·s² for c > 0, −k_rev·s² for c < 0, s the deadband-rescaled |c|
                //!< (propeller T = k|n|n, c = n/n_max); see ThrustCurve.cpp
-  kT200,       //!< Blue Robotics T200 polynomial, von Benzon et al. 2022 (reference/allocation.md),
+  kT200,       //!< Blue Robotics T200 polynomial, von Benzon et al. 2022 (docs/allocation.md §6),
                //!< monotone envelope (saturates at its peak, s = 0.9717); see ThrustCurve.cpp
 };
 
@@ -38,7 +38,7 @@ struct AllocationParams {
   Scalar dt_s = 0.001;                                //!< control period for the rate limit [s]
   /// Lever arm that turns moments into forces for the wrench-direction metric (‖[F; M/L]‖): the angle
   /// between requested and achieved wrench is measured on [X Y Z K/L M/L N/L]. 0 → the RMS distance of the
-  /// layout's thrusters from the origin (BlueROV2 Heavy §9.2: 0.230 m). [m]
+  /// layout's thrusters from the origin (BlueROV2 Heavy, docs/bluerov2-heavy.md §2.5: 0.230 m). [m]
   Scalar characteristic_length_m = 0.0;
 };
 

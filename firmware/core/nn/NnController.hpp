@@ -1,6 +1,6 @@
 // NnController.hpp — the paper's adaptive two-layer NN trajectory-tracking controller (Kuljača,
-// Gadewadikar & Horvat §4, with the printed typos corrected as in SPEC §2.1 and
-// shared/reference/nn-controller.md; tuning laws of Lewis, Yesildirek & Liu, IEEE TNN 7(2), 1996).
+// Gadewadikar & Horvat §4, with the printed typos corrected as in
+// docs/nn-controller.md §7; tuning laws of Lewis, Yesildirek & Liu, IEEE TNN 7(2), 1996).
 //
 // One step, all earth-fixed unless noted (sizes: x̄ 31, σ̄ 61, V̂ 31×60, Ŵ 61×6, bias first):
 //   e  = ηd − η            (roll e₃ and yaw e₅ wrapped to (−π, π]; x, y, z and pitch are not)
@@ -15,7 +15,7 @@
 //   V̂ ← V̂ + dt·(G x̄ (σ̂′ᵀ Ŵ r)ᵀ − κ G ‖r‖ V̂)
 // with F = f·I, G = g·I and σ̂′ = [0-row; diag(σ(1−σ))] (61×60). σ̂′ is never formed: σ̂′z is
 // [0; σ′⊙z] and σ̂′ᵀŴr is σ′ ⊙ (rows 1..60 of Ŵ)·r. The bias row of Ŵ thus gets F·1·rᵀ and no σ′ term.
-// (The SPEC's "F σ̂ rᵀ" means σ̄, the only conformable reading with Ŵ 61×6.)
+// (A printed "F σ̂ rᵀ" means σ̄, the only conformable reading with Ŵ 61×6; docs/nn-controller.md §5.)
 //
 // PD mode: τ_η = Kv r, weights untouched, f̂ = 0.
 // Guards (never a NaN out): non-finite reference or measurement → kFaultNonFiniteInput; a non-finite τ

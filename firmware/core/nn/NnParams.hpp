@@ -1,6 +1,7 @@
-// NnParams.hpp — sizes and configuration of the two-layer NN controller (SPEC §2.1; Kuljača et al. §4-5;
-// Lewis, Yesildirek & Liu 1996). Defaults are the paper's §5 values; where the paper is silent (Kz, Z_B,
-// input scaling, weight initialisation) the default is ours and the reason is written next to it.
+// NnParams.hpp — sizes and configuration of the two-layer NN controller (docs/nn-controller.md;
+// Kuljača et al. §4-5; Lewis, Yesildirek & Liu 1996). Defaults are the paper's §5 values; where the paper is
+// silent (Kz, Z_B, input scaling, weight initialisation) the default is ours and the reason is written next
+// to it.
 #pragma once
 
 #include <cstdint>

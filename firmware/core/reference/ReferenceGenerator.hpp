@@ -1,8 +1,8 @@
-// ReferenceGenerator.hpp — the desired trajectory ηd, η̇d, η̈d for the controller (SPEC §2.2, paper §5):
-// a per-DOF square wave, a hold pose or a waypoint list, each fed through the same per-DOF critically
-// damped third-order filter (ThirdOrderFilter) whose states are the outputs. The three signals are
-// therefore exact, mutually consistent and continuous (only η⃛d jumps at an edge); nothing is
-// differentiated numerically.
+// ReferenceGenerator.hpp — the desired trajectory ηd, η̇d, η̈d for the controller
+// (docs/reference-trajectory.md, paper §5): a per-DOF square wave, a hold pose or a waypoint list, each fed
+// through the same per-DOF critically damped third-order filter (ThirdOrderFilter) whose states are the
+// outputs. The three signals are therefore exact, mutually consistent and continuous (only η⃛d jumps at an
+// edge); nothing is differentiated numerically.
 //
 // Time is an integer tick count k; t_k = k·dt (no accumulated floating-point drift). step() returns the
 // sample x_k for t_k and then advances x_{k+1} = Φ x_k + Γ u(t_k), with the input held over the step.

@@ -1,5 +1,5 @@
-// ReferenceParams.hpp — configuration of the reference generator (SPEC §2.2): a per-DOF square wave,
-// hold-position, or a waypoint list, each shaped by the same ≥3rd-order linear low-pass filter.
+// ReferenceParams.hpp — configuration of the reference generator (docs/reference-trajectory.md §2): a per-DOF
+// square wave, hold-position, or a waypoint list, each shaped by the same ≥3rd-order linear low-pass filter.
 #pragma once
 
 #include <array>
@@ -56,8 +56,8 @@ struct ReferenceParams {
 /// numbers are ours, chosen for the NPS AUV II (L = 5.3 m, m = 5443 kg, Healey & Lienard 1993):
 ///
 // clang-format off
-/// | DOF | amplitude | period | Δu at an edge | peak η̇d  | peak η̈d   | M_ii·η̈d (M_ii: npsauv.md §4) |
-/// |-----|-----------|--------|---------------|----------|-----------|------------------------------|
+/// | DOF | amplitude | period | Δu at an edge | peak η̇d  | peak η̈d   | M_ii·η̈d (M_ii: docs/nps-auv-model.md §4) |
+/// |-----|-----------|--------|---------------|----------|-----------|------------------------------------------|
 /// | x   | 2 m       | 60 s   | 4 m           | 0.54 m/s | 0.23 m/s² | 6023 kg     → 1.39 kN        |
 /// | y   | 1.5 m     | 80 s   | 3 m           | 0.41 m/s | 0.17 m/s² | 9640 kg     → 1.67 kN        |
 /// | z   | 1 m       | 50 s   | 2 m           | 0.27 m/s | 0.12 m/s² | 23755 kg    → 2.74 kN        |
@@ -89,7 +89,7 @@ struct ReferenceParams {
   p.square.phase_s = Vector6::Zero();                       // [s]
   p.square.offset = Vector6::Zero();                        // [m, rad]
   p.filter.bandwidth_rad_s = Vector6::Constant(0.5);        // [rad/s]
-  p.dt_s = 0.001;                                           // 1 kHz loop (SPEC §2.1)
+  p.dt_s = 0.001;                                           // 1 kHz loop
   return p;
 }
 

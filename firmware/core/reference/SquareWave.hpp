@@ -1,5 +1,6 @@
 // SquareWave.hpp — the unfiltered per-DOF square wave of the paper's "filtered squared signal with
-// different frequency and amplitude for each DOF" (paper §5, SPEC §2.2); the filter input in kSquareWave.
+// different frequency and amplitude for each DOF" (paper §5, docs/reference-trajectory.md §2); the filter
+// input in kSquareWave.
 //
 // level_i(t) = offset_i + amplitude_i · s((t + phase_s_i) / period_i), with the unit wave
 //   s(c) = +1 for frac(c) ∈ [0, ½),  −1 for frac(c) ∈ [½, 1),   frac(c) = c − ⌊c⌋.

@@ -1,6 +1,7 @@
-// ThirdOrderFilter.hpp — one channel of the reference pre-filter (SPEC §2.2): the critically damped
-// third-order low-pass H(s) = ω³/(s+ω)³, discretised exactly for a zero-order-held input, whose states
-// are the filtered value and its first two derivatives. The reference generator runs one per DOF.
+// ThirdOrderFilter.hpp — one channel of the reference pre-filter (docs/reference-trajectory.md §3): the
+// critically damped third-order low-pass H(s) = ω³/(s+ω)³, discretised exactly for a zero-order-held input,
+// whose states are the filtered value and its first two derivatives. The reference generator runs one per
+// DOF.
 //
 // Why third order: the NN input (paper eq. 30) contains η̈d, so η̈d must be a continuous signal and be
 // available exactly. With a square-wave input u, an n-th order all-pole filter has a continuous

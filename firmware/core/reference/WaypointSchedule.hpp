@@ -1,5 +1,6 @@
-// WaypointSchedule.hpp — which waypoint is the filter input at a given time (SPEC §2.2 waypoint mode):
-// points[0..count) in order, each for its dwell time; after the last one either hold it or start again.
+// WaypointSchedule.hpp — which waypoint is the filter input at a given time (docs/reference-trajectory.md §2,
+// waypoints): points[0..count) in order, each for its dwell time; after the last one either hold it or start
+// again.
 #pragma once
 
 #include <array>
