@@ -1,5 +1,6 @@
-// SupervisorTest.cpp — the safety state machine (SPEC §5) as a black box: every transition, the tick on which
-// thrust is zeroed, the exact stale/stall bounds, no self-recovery from fault and the re-arm sequence.
+// SupervisorTest.cpp — the safety state machine (docs/architecture.md §7) as a black box: every transition,
+// the tick on which thrust is zeroed, the exact stale/stall bounds, no self-recovery from fault and the
+// re-arm sequence.
 #include "app/Supervisor.hpp"
 
 #include <gtest/gtest.h>
@@ -364,7 +365,7 @@ TEST(Supervisor, StaleNavigationFaultsAfterExactlyTheBound) {
   EXPECT_EQ(d.state, SupervisorState::kFault);
   EXPECT_EQ(d.fault_reasons, kReasonNavStale);
   expectZeroStandby(d);
-  EXPECT_LE(in.now_ns - last_nav_ns, h.sup.config().nav_timeout_ns + kTickNs);  // SPEC §5 bound
+  EXPECT_LE(in.now_ns - last_nav_ns, h.sup.config().nav_timeout_ns + kTickNs);  // docs/architecture.md §7
 
   // Age one nanosecond past the bound is already stale.
   Harness g;

@@ -15,7 +15,8 @@ if(TARGET PlantBench)
   target_link_libraries(PlantBench PRIVATE auv_offline_lib)
   target_compile_definitions(PlantBench PRIVATE AUV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 endif()
-# The loop-jitter benchmark (SPEC §7): a plain program (not Google Benchmark) run by run.sh next to cyclictest.
+# The loop-jitter benchmark (docs/realtime-and-can.md §9): a plain program (not Google Benchmark) run by
+# run.sh next to cyclictest.
 find_package(CLI11 REQUIRED)
 add_executable(auv_jitter jitter/auv_jitter.cpp)
 target_link_libraries(auv_jitter PRIVATE auv_fw_runtime auv_hal_inproc CLI11::CLI11 auv_warnings)

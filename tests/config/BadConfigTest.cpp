@@ -1,7 +1,7 @@
 // BadConfigTest.cpp — every kind of bad configuration is refused with an error that names the file, the full
-// key and the reason, and no value is returned (SPEC §5: "every error names file, key and reason, and
-// nothing starts"). Each case is one visible edit of a shipped config written to a temp file, or a fixture
-// in tests/data/config/.
+// key and the reason, and no value is returned (docs/architecture.md §6: every error names file, key and
+// reason, and nothing starts). Each case is one visible edit of a shipped config written to a temp file, or a
+// fixture in tests/data/config/.
 #include <gtest/gtest.h>
 
 #include <string>

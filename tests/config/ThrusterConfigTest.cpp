@@ -43,7 +43,7 @@ TEST(ThrusterConfig, BlueRovHeavyReproducesTheReferenceEffectivenessMatrix) {
   ASSERT_EQ(cfg.layout.count, 8);
   EXPECT_EQ(cfg.names[0], "T1");
   EXPECT_EQ(cfg.names[7], "T8");
-  // reference/npsauv.md §9.2 (von Benzon et al. 2022 via ViktorNfa/bluerov2_dynamics), rows X Y Z K M N.
+  // docs/bluerov2-heavy.md §2.5 (von Benzon et al. 2022 via ViktorNfa/bluerov2_dynamics), rows X Y Z K M N.
   const double h = std::sqrt(0.5);
   Eigen::Matrix<double, 6, 8> expected;
   expected << h, h, -h, -h, 0, 0, 0, 0,                                //
@@ -89,7 +89,7 @@ TEST(ThrusterConfig, NpsLayoutIsRankSixWithAllThrustersAndAfterAnySingleFailure)
 
 TEST(ThrusterConfig, NpsLimitsCoverThePaperTrajectoryDemandTheyWereSizedFor) {
   // Recompute the sizing of npsauv_thrusters.toml from the reference defaults: peak |η̈d| = 0.2306·(2A)·ω²
-  // per DOF, times diag(M) (reference/npsauv.md §4), plus zG·W·sin(A) in roll and pitch, × 2 margin.
+  // per DOF, times diag(M) (docs/nps-auv-model.md §4), plus zG·W·sin(A) in roll and pitch, × 2 margin.
   const core::ReferenceParams ref = core::paperSquareWaveDefaults();
   const double peak = (std::sqrt(2.0) - 1.0) * std::exp(-(2.0 - std::sqrt(2.0)));  // 0.2306
   core::Vector6 mass_diag;
@@ -133,7 +133,8 @@ TEST(ThrusterConfig, AllocationSettingsAndNamesAreRead) {
 
 TEST(ThrusterConfig, DirectionSignAndOptionalAllocationTable) {
   std::string text = test::readText(configPath("vehicles/bluerov2_heavy_thrusters.toml"));
-  // Wu-2018 wiring of the same frame: T6 reversed (reference §9.3). And no [allocation] table at all.
+  // Wu-2018 wiring of the same frame: T6 reversed (docs/bluerov2-heavy.md §3). And no [allocation] table at
+  // all.
   text = test::replaceOnce(text,
                            "name = \"T6\"\nposition_m = [0.12, -0.218, 0.0]\ndirection = [0.0, 0.0, -1.0]\n"
                            "direction_sign = 1",

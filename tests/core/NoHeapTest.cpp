@@ -1,4 +1,4 @@
-// NoHeapTest.cpp — "no heap after init" (SPEC §2, STYLE lesson 9), proven: every global allocation path
+// NoHeapTest.cpp — "no heap after init" (docs/architecture.md §5), proven: every global allocation path
 // (operator new in all forms, and malloc/calloc/realloc outside sanitizer builds) is counted while 10,000
 // control-core steps run with Eigen's own EIGEN_RUNTIME_NO_MALLOC switch set to "forbidden". The test
 // first proves the counter itself sees an allocation, so it cannot pass vacuously.

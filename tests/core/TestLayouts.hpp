@@ -7,7 +7,7 @@
 
 namespace auv::core::test {
 
-/// A fully actuated, redundant 8-thruster layout of the BlueROV2 Heavy's shape (reference/npsauv.md §9.2),
+/// A fully actuated, redundant 8-thruster layout of the BlueROV2 Heavy's shape (docs/bluerov2-heavy.md §2.5),
 /// with quadratic thrust curves and a rate limit so that every allocation path is exercised.
 inline ThrusterLayout eightThrusterLayout(Scalar max_fwd_n = 40.0, Scalar max_rev_n = 32.0,
                                           Scalar rate_n_per_s = 0.0) {

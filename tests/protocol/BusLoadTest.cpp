@@ -1,5 +1,5 @@
-// BusLoadTest.cpp — the schedule fits the bus (SPEC §4: < 50 %). Frame bit counts are checked against
-// the literature's closed form, the load is recomputed here from the DBC (lengths, GenMsgCycleTime,
+// BusLoadTest.cpp — the schedule fits the bus (docs/protocol.md §6: < 50 %). Frame bit counts are checked
+// against the literature's closed form, the load is recomputed here from the DBC (lengths, GenMsgCycleTime,
 // VFrameFormat, bit rates) with the test's own arithmetic, and the classic-CAN comparison shows why
 // the vehicle bus is CAN FD. Figures are printed for config/can/README.md.
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
-// DbcConformanceTest.cpp — the codec against config/can/auv.dbc, the single source of truth (SPEC §4).
-// The DBC is parsed here by an independent reader (DbcParser.hpp). Forward: frames built by the
-// production encoders are decoded generically from the DBC signal table and compared with the message.
+// DbcConformanceTest.cpp — the codec against config/can/auv.dbc, the single source of truth
+// (docs/protocol.md). The DBC is parsed here by an independent reader (DbcParser.hpp). Forward: frames built
+// by the production encoders are decoded generically from the DBC signal table and compared with the message.
 // Reverse: raw frames built generically from the DBC are decoded by the production decoders. Every DBC
 // frame and signal is bound to a message field below, and every production frame exists in the DBC.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
-// ProtocolNoHeapTest.cpp — "no heap after init" for the codec and the receive path (STYLE lesson 9): a
-// counting global operator new proves encode, decode, dispatch and latest() never allocate.
+// ProtocolNoHeapTest.cpp — "no heap after init" for the codec and the receive path (docs/architecture.md §5):
+// a counting global operator new proves encode, decode, dispatch and latest() never allocate.
 #include <gtest/gtest.h>
 
 #include <atomic>

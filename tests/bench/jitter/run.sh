@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# run.sh <build dir> [seconds] — the loop-jitter benchmark (SPEC §7): auv_jitter and cyclictest (rt-tests) at
-# the same interval (1 ms) and SCHED_FIFO priority (80), one after the other in the same run, then the table.
+# run.sh <build dir> [seconds] — the loop-jitter benchmark (docs/realtime-and-can.md §9): auv_jitter and
+# cyclictest (rt-tests) at the same interval (1 ms) and SCHED_FIFO priority (80), one after the other in the
+# same run, then the table.
 # The end-to-end CAN latency runs on the host's vcan when it has one, otherwise inside User-Mode Linux
-# (tests/hil/vcan-run) — where it is a functional figure only: UML time is not real time (SPEC §6).
+# (tests/hil/vcan-run) — where it is a functional figure only: UML time is not real time
+# (docs/realtime-and-can.md §6).
 set -euo pipefail
 build=${1:-build/release}
 seconds=${2:-${JITTER_SECONDS:-10}}

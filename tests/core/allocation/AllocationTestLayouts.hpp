@@ -1,5 +1,5 @@
-// AllocationTestLayouts.hpp — the layouts the allocation tests share: BlueROV2 Heavy (8 × T200, reference
-// npsauv.md §9.2) and the same geometry with quadratic (k|n|n) curves, plus helpers.
+// AllocationTestLayouts.hpp — the layouts the allocation tests share: BlueROV2 Heavy (8 × T200,
+// docs/bluerov2-heavy.md §2.5) and the same geometry with quadratic (k|n|n) curves, plus helpers.
 #pragma once
 
 #include <cmath>
@@ -8,12 +8,13 @@
 
 namespace auv::core::test {
 
-// Measured T200 full-command thrust and deadband, uf-mil/mil2 PR #570 (reference/allocation.md).
+// Measured T200 full-command thrust and deadband, uf-mil/mil2 PR #570 (docs/allocation.md §6).
 inline constexpr Scalar kT200ForwardN = 51.5;  //!< [N]
 inline constexpr Scalar kT200ReverseN = 39.9;  //!< [N]
 inline constexpr Scalar kT200Deadband = 0.07;  //!< [-]
 
-/// BlueROV2 Heavy geometry (von Benzon et al. 2022 Table A1 via npsauv.md §9.2), body FRD about CO.
+/// BlueROV2 Heavy geometry (von Benzon et al. 2022 Table A1 via docs/bluerov2-heavy.md §2.5), body FRD about
+/// CO.
 inline ThrusterLayout blueRov2Heavy(ThrustCurveKind curve = ThrustCurveKind::kT200) {
   const Scalar h = 1.0 / std::sqrt(2.0);
   const Vector3 pos[8] = {{0.156, 0.111, 0.085},   {0.156, -0.111, 0.085}, {-0.156, 0.111, 0.085},
@@ -43,7 +44,7 @@ inline ThrusterLayout quadraticHeavy() {
     t.max_forward_thrust_n = 40.0 + 2.0 * i;
     t.max_reverse_thrust_n = 25.0 + 1.5 * i;
     t.deadband_command = 0.05;
-    t.direction_sign = (i == 5 || i == 6) ? -1.0 : 1.0;  // T6, T7 reversed (npsauv.md §9.3 handedness)
+    t.direction_sign = (i == 5 || i == 6) ? -1.0 : 1.0;  // T6, T7 reversed (docs/bluerov2-heavy.md §3)
   }
   return l;
 }

@@ -1,8 +1,8 @@
 // ControlAllocatorNoHeapTest.cpp — proves allocate() and setThrusterEnabled() never touch the heap
-// (SPEC §2: no heap after init). This executable replaces glibc's malloc family with counting wrappers
-// around glibc's own __libc_* entry points, so any allocation from the library code (Eigen's aligned_malloc,
-// operator new, …) is counted, not only allocations in this translation unit. Under a sanitizer the
-// runtime owns malloc, so the test is skipped there.
+// (docs/architecture.md §5: no heap after init). This executable replaces glibc's malloc family with counting
+// wrappers around glibc's own __libc_* entry points, so any allocation from the library code (Eigen's
+// aligned_malloc, operator new, …) is counted, not only allocations in this translation unit. Under a
+// sanitizer the runtime owns malloc, so the test is skipped there.
 #include <gtest/gtest.h>
 
 #include <atomic>

@@ -1,5 +1,5 @@
-// ControlAllocatorTest.cpp — acceptance tests of the allocator (SPEC §2.3): exact wrench when feasible,
-// limits never exceeded under saturation, direction no worse than clipping (strictly better where
+// ControlAllocatorTest.cpp — acceptance tests of the allocator (docs/allocation.md §3): exact wrench when
+// feasible, limits never exceeded under saturation, direction no worse than clipping (strictly better where
 // clipping distorts), run-time thruster removal, rank-deficient layouts, rate limits, bad input.
 #include "core/allocation/ControlAllocator.hpp"
 

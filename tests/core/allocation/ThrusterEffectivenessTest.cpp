@@ -1,5 +1,5 @@
-// ThrusterEffectivenessTest.cpp — B for the BlueROV2 Heavy against the rows printed in reference
-// npsauv.md §9.2/§9.3, masked rank, layout validation, and that the fixed-size decompositions the
+// ThrusterEffectivenessTest.cpp — B for the BlueROV2 Heavy against the rows printed in
+// docs/bluerov2-heavy.md §2.5/§3, masked rank, layout validation, and that the fixed-size decompositions the
 // allocator uses do not touch the heap (Eigen's runtime no-malloc switch, defined for this TU).
 // Release builds define NDEBUG, which would silence eigen_assert and with it the no-malloc check.
 #undef NDEBUG
@@ -24,7 +24,7 @@ namespace {
 
 TEST(ThrusterEffectiveness, BlueRov2HeavyMatchesReference) {
   const EffectivenessMatrix b = buildEffectiveness(test::blueRov2Heavy());
-  // npsauv.md §9.2 moment rows (K, M, N) per thruster, and the §9.3 matrix (4 printed digits).
+  // docs/bluerov2-heavy.md §2.5 moment rows (K, M, N) per thruster, and the §3 matrix (4 printed digits).
   const double k[8] = {0.0601, -0.0601, 0.0601, -0.0601, -0.218, 0.218, -0.218, 0.218};
   const double m[8] = {0.0601, 0.0601, -0.0601, -0.0601, 0.12, 0.12, -0.12, -0.12};
   const double n[8] = {-0.1888, 0.1888, 0.1888, -0.1888, 0.0, 0.0, 0.0, 0.0};

@@ -1,7 +1,7 @@
-// NnControllerTest.cpp — acceptance tests of the two-layer NN controller (SPEC §2.1): the weight updates
-// against an independent plain-loop transcription of the tuning laws (with σ̂′ formed as the full 61×60
-// matrix), the F = G = 0 reduction, bias rows, angle wrapping, non-finite guards, PD mode, determinism,
-// projection and the body-frame transform.
+// NnControllerTest.cpp — acceptance tests of the two-layer NN controller (docs/nn-controller.md §5): the
+// weight updates against an independent plain-loop transcription of the tuning laws (with σ̂′ formed as the
+// full 61×60 matrix), the F = G = 0 reduction, bias rows, angle wrapping, non-finite guards, PD mode,
+// determinism, projection and the body-frame transform.
 #include "core/nn/NnController.hpp"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
-// ReferenceGeneratorTest.cpp — the desired trajectory ηd, η̇d, η̈d (SPEC §2.2): mutual consistency by
-// finite differences (O(dt²)), continuity across square-wave edges, steady state, agreement with fine-step
-// RK4 of the continuous filter, hold / waypoints / holdAt, determinism, per-DOF independence, and the
-// peak rates documented for paperSquareWaveDefaults().
+// ReferenceGeneratorTest.cpp — the desired trajectory ηd, η̇d, η̈d (docs/reference-trajectory.md): mutual
+// consistency by finite differences (O(dt²)), continuity across square-wave edges, steady state, agreement
+// with fine-step RK4 of the continuous filter, hold / waypoints / holdAt, determinism, per-DOF independence,
+// and the peak rates documented for paperSquareWaveDefaults().
 #include "core/reference/ReferenceGenerator.hpp"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,7 @@
 // MonotonicClockTest.cpp — the clock never goes backwards, sleepUntil() never wakes before its absolute
 // deadline (also when a signal interrupts it), and a passed deadline is reported, not slept on.
-// Ordering assertions only: how late a wake-up is is a benchmark question (SPEC §7), not a test.
+// Ordering assertions only: how late a wake-up is is a benchmark question (docs/realtime-and-can.md §9), not
+// a test.
 #include "hal/linux/MonotonicClock.hpp"
 
 #include <gtest/gtest.h>

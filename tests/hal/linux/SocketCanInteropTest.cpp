@@ -1,6 +1,6 @@
 // SocketCanInteropTest.cpp — SocketCanPort against independent peers: can-utils' cansend and candump
 // (run as separate processes on the same interface), and a measured (not asserted) frame round trip
-// between two threads, the figure rt-and-can.md §6 quotes for UML (≈ 165 µs).
+// between two threads, the figure docs/realtime-and-can.md §6 quotes for UML (≈ 165 µs).
 #include <gtest/gtest.h>
 
 #include <unistd.h>

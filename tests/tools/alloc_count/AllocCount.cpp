@@ -1,6 +1,7 @@
 // AllocCount.cpp — an LD_PRELOAD allocation counter, so a test can prove that the REAL auv_fw binary makes no
-// heap allocation in its loop thread after start-up (issue 4 acceptance; contracts: the loop thread is named
-// `auv_fw_loop` from the end of start-up until the loop ends, then `auv_fw_exit`).
+// heap allocation in its loop thread after start-up (a requirement of the firmware, docs/architecture.md §5;
+// contracts: the loop thread is named `auv_fw_loop` from the end of start-up until the loop ends, then
+// `auv_fw_exit`).
 //
 // It interposes malloc, calloc, realloc, reallocarray, aligned_alloc, posix_memalign, memalign, valloc,
 // pvalloc and free, forwards each to glibc's own implementation (__libc_*: no dlsym, so no allocation inside
