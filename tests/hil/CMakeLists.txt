@@ -1,4 +1,5 @@
-# Hardware-in-the-loop tests over vcan (SPEC §6). The tests/hal/linux/*Test.cpp programs are built here.
+# Hardware-in-the-loop tests over vcan (docs/realtime-and-can.md §8). The tests/hal/linux/*Test.cpp programs
+# are built here.
 # Those that need SocketCAN (SocketCan*Test) run through vcan-run — directly where the host kernel has
 # vcan, otherwise inside a User-Mode Linux guest — with all cases of one program in one boot, so CTest
 # sees one test per program (label hil). The others (clock, real-time set-up) run on the host directly.
@@ -30,8 +31,9 @@ add_test(NAME hil.vcan-run.selftest
 set_tests_properties(hil.vcan-run.selftest PROPERTIES LABELS hil TIMEOUT 300)
 
 # ---------------------------------------------------------------------------------------------------------
-# Issue 4 acceptance over vcan: the HIL test groups (tests/hil/hil_*.py, Python 3 stdlib). Each script runs
-# its host part (e.g. auv_offline), then its CAN part through vcan-run (one boot per group), then its checks.
+# Acceptance over vcan (docs/realtime-and-can.md §8): the HIL test groups (tests/hil/hil_*.py, Python 3
+# stdlib). Each script runs its host part (e.g. auv_offline), then its CAN part through vcan-run (one boot per
+# group), then its checks.
 # Work files (logs, CSVs, summaries) stay in <build>/tests/hil/work/<group> for inspection.
 # Debian's interpreter first (the tests use the standard library only; a pyenv shim costs processes in UML).
 find_program(AUV_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""dbc.py — an independent reading of config/can/auv.dbc for the HIL tests (issue 4: "a candump -L log of a
-HIL run is decoded by a decoder written in the test from the DBC alone, not the production codec").
+"""dbc.py — an independent reading of config/can/auv.dbc for the HIL tests (requirement: a candump -L log
+of a HIL run is decoded by a decoder written in the test from the DBC alone, not the production codec;
+docs/protocol.md §7).
 
 Written from the DBC text and config/can/README.md only; nothing here looks at firmware/protocol. It gives:
   * Dbc(path): messages (id, name, length, cycle time, FD/BRS) and signals (start bit, length, Intel order,

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""hil_badinput.py — group d: bad input while a lock-step run goes on (issue 4 acceptance 3: random frames
-from cangen at high rate, frames with bad CRC, wrong DLC, counter jumps, non-finite values — all rejected and
-counted, tracking continues).
+"""hil_badinput.py — group d: bad input while a lock-step run goes on (requirement,
+docs/protocol.md §5: random frames from cangen at high rate, frames with bad CRC, wrong DLC, counter jumps,
+non-finite values — all rejected and counted, tracking continues).
 
 Bus (vcan-run): candump -L, auv_fw (lock-step), auv_sim (lockstep, --operator none, RUN_S); the test is the
 operator (Disarm at tick 1, Arm at tick 30). While armed:
@@ -18,8 +18,8 @@ e.g. INT32_MIN. Pairs are sent through the test's socket (back to back: the firs
 the counter and re-syncs the channel, the second then passes the counter check and reaches the range
 check; a pair is repeated until ControllerStatus.RxOutOfRange shows it counted): PosX raw 1 000 000 001
 (just beyond ±100 km) and VelU raw INT32_MIN. An out-of-range sample is invalid navigation: rejected,
-counted and reported, never acted on; the firmware goes on with the last valid sample (issue 4: "rejected
-and counted, tracking continues"; invalid navigation that persisted would go stale and fault after
+counted and reported, never acted on; the firmware goes on with the last valid sample (rejected and counted,
+tracking continues, docs/architecture.md §7; invalid navigation that persisted would go stale and fault after
 nav_timeout — firmware/app/Supervisor.hpp), so the run goes on armed to the end without a re-arm.
 Checks (host):
   * the receive counters in auv_fw's summary equal what the README's receive rules (ID, length, CRC, alive

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""hil_busload.py — group b: the bus load of config/can/README.md, measured (issue 4: "canbusload confirms the
-documented bus load"), and the free-running loop rate.
+"""hil_busload.py — group b: the bus load of config/can/README.md, measured (requirement: canbusload confirms
+the documented bus load, docs/protocol.md §6), and the free-running loop rate.
 
 Bus (vcan-run): candump -L and canbusload <if>@1000000 (worst-case bit stuffing, its default) listen while
 auv_sim runs in real time (1 kHz absolute deadlines, --operator none) and auv_fw free-running (1 kHz) for
@@ -16,8 +16,8 @@ our schedule only EStopArm is classic. So the test checks:
   2. every FD frame in the candump log has the DBC length and BRS, so its worst-case time (README formula,
      recomputed in dbc.py from the DBC) is the table's: 89, 169, 81, 105 µs;
   3. the load from the candump log = sum over IDs of (frames/s x worst-case time). User-Mode Linux does
-     not run 1 kHz in real time (SPEC §6), so the test normalises each sender's frames to its own base
-     rate (ThrusterCmd and ControllerStatus to auv_fw's ThrusterCmd rate, NavState and EscFeedback to
+     not run 1 kHz in real time (docs/realtime-and-can.md §6), so the test normalises each sender's frames
+     to its own base rate (ThrusterCmd and ControllerStatus to auv_fw's ThrusterCmd rate, NavState and EscFeedback to
      auv_sim's NavState rate) and compares the normalised load with the documented 27.7 % within ±10 %
      (relative): the schedule's ratios are tick counts (every 10th tick), exact to ±1 frame in the window,
      so 10 % only covers the window edges and EStopArm, whose 0.09 % share is wall-clock paced. The raw

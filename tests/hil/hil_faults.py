@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""hil_faults.py — group e: faults (issue 4 acceptance 3: simulator killed, link down/up, e-stop, re-arm).
+"""hil_faults.py — group e: faults — simulator killed, link down/up, e-stop, re-arm (requirement: zero
+thrust within the configured bound, then a re-arm is needed; docs/architecture.md §7).
 
 Three scenarios in one vcan-run boot, each with fresh processes, auv_fw in lock-step:
   kill     auv_sim (operator auto) is SIGKILLed while auv_fw is armed. Lock-step is chosen because its nav

@@ -1,5 +1,7 @@
 #!/usr/bin/python3
-"""hil_lockstep.py — group a: lock-step identity (issue 4 acceptance 1 and 2).
+"""hil_lockstep.py — group a: lock-step identity (requirements: a lock-step HIL run over vcan gives
+the offline run's results bit for bit, and its candump -L log decodes with the DBC; docs/realtime-and-can.md
+§8).
 
 Host: auv_offline runs the paper scenario (config/scenarios/npsauv_paper.toml), controller nn, for
 DURATION_S. Bus (vcan-run): candump -L, auv_fw --timing lock_step --telemetry, auv_sim --mode lockstep

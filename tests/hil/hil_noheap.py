@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""hil_noheap.py — group g: the real auv_fw makes no heap allocation in its loop after start-up (issue 4
-acceptance: "A test proves the firmware loop makes no heap allocation after start-up (the real binary,
-counted)").
+"""hil_noheap.py — group g: the real auv_fw makes no heap allocation in its loop after start-up
+(requirement: a test proves that the firmware loop makes no heap allocation after start-up, on the real
+binary, counted; docs/architecture.md §5).
 
 auv_fw runs under LD_PRELOAD=tests/tools/alloc_count (libauv_alloc_count.so): every malloc, calloc,
 realloc, reallocarray, aligned_alloc, posix_memalign, memalign, valloc, pvalloc (operator new reaches

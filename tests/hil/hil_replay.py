@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""hil_replay.py — group c: canplayer replays a recorded navigation log into auv_fw (issue 4 acceptance 2).
+"""hil_replay.py — group c: canplayer replays a recorded navigation log into auv_fw (requirement:
+canplayer replays a log into the simulator or the firmware; docs/protocol.md §7).
 
 One vcan-run boot, two phases:
   record  candump -L while auv_sim (lockstep, operator none; the test sends Disarm at tick 1 and Arm at tick

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""hil_txqueue.py — group f: a full transmit queue never blocks the loop (issue 4 acceptance 3: "a full TX
-queue (txqueuelen 1) never blocks the loop and drops are counted").
+"""hil_txqueue.py — group f: a full transmit queue never blocks the loop (requirement: a full TX
+queue, txqueuelen 1, never blocks the loop and the drops are counted; docs/realtime-and-can.md §8).
 
 vcan-run --txqueuelen 1 --module sch_tbf. vcan itself is IFF_NO_QUEUE and hands frames on inside send(),
 so it never refuses one even with txqueuelen 1 (tests/hil/README.md); as in
