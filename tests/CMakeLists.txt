@@ -61,7 +61,7 @@ auv_add_gtests(DIR ${CMAKE_CURRENT_SOURCE_DIR}/sim_host/env LIBS auv_sim_models)
 add_subdirectory(m7)  # host half of the bare-metal M7 image comparison (docs/m7-image.md)
 
 # Folders with their own rules (scripts, CLI tests, closed loop) add a CMakeLists.txt.
-foreach(sub tools sim_host/offline bench hil)
+foreach(sub tools sim_host/offline bench hil docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()
