@@ -1,4 +1,4 @@
-// CanPort.hpp — the HAL's CAN interface (SPEC §4), shaped after ArduPilot's AP_HAL::CANIface:
+// CanPort.hpp — the HAL's CAN interface (docs/protocol.md §1), shaped after ArduPilot's AP_HAL::CANIface:
 // non-blocking send/receive that never retry or wait inside the tick. Backends: hal/linux (SocketCAN),
 // hal/inproc (in-process bus for offline runs). The choice is made when linking/composing, not by #ifdef.
 #pragma once

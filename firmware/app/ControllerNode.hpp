@@ -1,5 +1,5 @@
-// ControllerNode.hpp — the controller side of one loop iteration on the bus (SPEC §5), the same code in
-// auv_fw (SocketCAN), the offline runner (in-process bus) and the tests. Data flows one way:
+// ControllerNode.hpp — the controller side of one loop iteration on the bus (docs/architecture.md §4), the
+// same code in auv_fw (SocketCAN), the offline runner (in-process bus) and the tests. Data flows one way:
 //   drain port → validate/decode (NavState, EStopArm, EscFeedback) → Supervisor::update → law step (armed
 //   only) → gate → encode ThrusterCmd → send → every status_every-th iteration ControllerStatus → send.
 // OS-free: the port, the time and the law are passed in; no heap, no exceptions, bounded loops.

@@ -13,8 +13,8 @@ namespace {
 
 constexpr std::uint64_t kNsPerUs = 1000U;
 
-/// Touch a stack region once so the loop never takes a page fault growing its stack (rt-and-can.md §2;
-/// with mlockall(MCL_FUTURE) the pages then stay resident).
+/// Touch a stack region once so the loop never takes a page fault growing its stack
+/// (docs/realtime-and-can.md §2; with mlockall(MCL_FUTURE) the pages then stay resident).
 void prefaultStack() {
   constexpr std::size_t kBytes = std::size_t{64} * 1024U;  //!< [byte] far above the loop's need (a few kB)
   volatile unsigned char buffer[kBytes];

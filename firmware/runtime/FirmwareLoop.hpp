@@ -1,5 +1,6 @@
-// FirmwareLoop.hpp — auv_fw's loop thread body (SPEC §5): read → step → write, once per period, in one of two
-// timing modes, with nothing in the loop that allocates, locks, logs or blocks (other than the pacing wait):
+// FirmwareLoop.hpp — auv_fw's loop thread body (docs/architecture.md §6.1): read → step → write, once per
+// period, in one of two timing modes, with nothing in the loop that allocates, locks, logs or blocks (other
+// than the pacing wait):
 //   free-running  sleep to an absolute deadline (LoopTimer), run one ControllerNode iteration, supervise the
 //                 link (SocketCanPort::poll), hand the telemetry row to the ring; late deadlines are skipped
 //                 and counted as overruns.

@@ -1,6 +1,7 @@
 // SpscRing.hpp — hands telemetry records from the 1 kHz loop thread to a non-real-time writer thread
-// without locks, allocation or system calls (SPEC §5; reference/rt-and-can.md §2 item 5). OS-free so it
-// sits in auv_app and can be tested on the host; only <atomic> and freestanding-friendly headers.
+// without locks, allocation or system calls (docs/architecture.md §6; docs/realtime-and-can.md §2 item 5).
+// OS-free so it sits in auv_app and can be tested on the host; only <atomic> and freestanding-friendly
+// headers.
 //
 // Exactly one producer thread calls tryPush(); exactly one consumer thread calls tryPop(). size(),
 // capacity() and dropped() may be called from any thread. A full ring refuses the record (the loop must

@@ -1,4 +1,4 @@
-// SocketCanPort.hpp — hal::CanPort over Linux SocketCAN (CAN_RAW), SPEC §4.
+// SocketCanPort.hpp — hal::CanPort over Linux SocketCAN (CAN_RAW), docs/protocol.md §2.
 //
 // Contract per call (the tight path, called from the 1 kHz loop):
 //   send()    one non-blocking send(MSG_DONTWAIT). A full queue (ENOBUFS from the qdisc/driver, EAGAIN
@@ -19,7 +19,7 @@
 // Times from one port never decrease (the socket queue is in arrival order) and never lie in the future.
 //
 // Local loopback stays on (kernel default): on vcan another process on the host sees our frames only
-// through it (rt-and-can.md §3). Our own frames are not received back (CAN_RAW_RECV_OWN_MSGS off).
+// through it (docs/realtime-and-can.md §3). Our own frames are not received back (CAN_RAW_RECV_OWN_MSGS off).
 //
 // Not thread-safe: one thread owns the port (status() copies are cheap; hand them to telemetry).
 #pragma once

@@ -1,5 +1,6 @@
-// SystemTuning.hpp — the process-wide real-time settings of rt-and-can.md §2 beyond the loop thread itself,
-// each reporting instead of failing (the caller prints one warning line per step that did not take):
+// SystemTuning.hpp — the process-wide real-time settings of docs/realtime-and-can.md §2 beyond the loop
+// thread itself, each reporting instead of failing (the caller prints one warning line per step that did not
+// take):
 //   - /dev/cpu_dma_latency held at 0 µs for the life of the process (keeps the CPUs out of deep C-states,
 //     whose exit latency is tens to hundreds of µs; the kernel honours it while the file stays open);
 //   - RT throttling: kernel.sched_rt_runtime_us other than −1 lets the kernel stop SCHED_FIFO tasks for the

@@ -1,5 +1,5 @@
 // SimLoop.hpp — auv_sim's run loop: the plant (SimNode) on a CAN bus against a separately running
-// controller (auv_fw), in one of two modes (contracts of issue 4, SPEC §5):
+// controller (auv_fw), in one of two modes (docs/simulator.md §6):
 //   lock-step  publish tick k → wait for the ThrusterCmd answering k → apply → advance → k + 1. No answer
 //              within answer_timeout_ns → NavState k is sent again (same sample, new alive counter; counted
 //              as a resend). No answer at all for give_up_ns → the run ends (kGaveUp). Wall-clock pacing

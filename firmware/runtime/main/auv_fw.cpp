@@ -1,6 +1,6 @@
-// auv_fw.cpp — the firmware executable (SPEC §5): reads the firmware config, opens the CAN port, sets up the
-// real-time loop thread and runs the controller node at 1 kHz (free-running) or once per navigation frame
-// (lock-step) until SIGINT/SIGTERM or --duration-s; then sends Standby zeros and reports.
+// auv_fw.cpp — the firmware executable (docs/architecture.md §6): reads the firmware config, opens the CAN
+// port, sets up the real-time loop thread and runs the controller node at 1 kHz (free-running) or once per
+// navigation frame (lock-step) until SIGINT/SIGTERM or --duration-s; then sends Standby zeros and reports.
 // Exit status: 0 clean stop; 1 bad configuration (nothing started, no CAN traffic); 2 start-up failure.
 // Under systemd (Type=notify, packaging/systemd/auv-nn-firmware.service, docs/packaging.md) the main thread
 // sends READY=1 once the loop thread runs, WATCHDOG=1 only while the loop's heartbeat advances, STOPPING=1

@@ -1,4 +1,4 @@
-// auv_sim.cpp — the plant simulator on a CAN bus (SPEC §5, issue 4): the vehicle, thrusters, current and
+// auv_sim.cpp — the plant simulator on a CAN bus (docs/simulator.md §6): the vehicle, thrusters, current and
 // sensor noise of a scenario (config/scenarios/*.toml) behind SocketCAN, against a separately running
 // controller (auv_fw). Lock-step (deterministic HIL: one tick per answered NavState) or real time (1 kHz
 // absolute deadlines). Writes the plant CSV and a key=value summary at the end; SIGINT/SIGTERM end the run

@@ -1,6 +1,6 @@
-// auv_jitter.cpp — the loop-jitter benchmark (SPEC §7). Two measurements, each written as JSON in the shape
-// of cyclictest's --json output (histogram in µs) so tests/bench/jitter/compare.py can put them side by side
-// with a cyclictest run at the same interval and priority:
+// auv_jitter.cpp — the loop-jitter benchmark (docs/realtime-and-can.md §9). Two measurements, each written as
+// JSON in the shape of cyclictest's --json output (histogram in µs) so tests/bench/jitter/compare.py can put
+// them side by side with a cyclictest run at the same interval and priority:
 //
 //   loop   the firmware's own pacing (runtime::LoopTimer + MonotonicClock::sleepUntil on a SCHED_FIFO
 //          thread, RealtimeSetup) doing the firmware's real work each period: a synthetic navigation
