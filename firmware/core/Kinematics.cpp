@@ -60,4 +60,11 @@ Scalar wrapAngle(Scalar angle_rad) {
   return wrapped;
 }
 
+Vector6 trackingError(const Vector6& eta_d, const Vector6& eta) {
+  Vector6 e = eta_d - eta;
+  e[kRoll] = wrapAngle(e[kRoll]);
+  e[kYaw] = wrapAngle(e[kYaw]);
+  return e;
+}
+
 }  // namespace auv::core

@@ -28,4 +28,9 @@ inline constexpr Scalar kMinCosPitch = 1e-6;
 /// Wrap an angle to (−π, π]. Bounded: no loops. [rad]
 [[nodiscard]] Scalar wrapAngle(Scalar angle_rad);
 
+/// Tracking error e = ηd − η [m, rad], the one definition every controller and the metrics use: roll e₃ and
+/// yaw e₅ wrapped to (−π, π] (they go round); x, y, z and pitch e₄ are plain differences (pitch lives in
+/// (−π/2, π/2), where ZYX Euler angles are defined, so it never goes round). O(1).
+[[nodiscard]] Vector6 trackingError(const Vector6& eta_d, const Vector6& eta);
+
 }  // namespace auv::core

@@ -88,9 +88,7 @@ void RunRecorder::writeRow(std::uint64_t tick, const core::CoreOutput& ctrl, con
 
 void RunRecorder::add(std::uint64_t tick, const core::CoreOutput& ctrl, const core::Vector6& eta,
                       const core::Vector6& nu, const core::ThrusterVector& thrust_n) {
-  core::Vector6 err = ctrl.reference.eta_d - eta;
-  err[core::kRoll] = core::wrapAngle(err[core::kRoll]);
-  err[core::kYaw] = core::wrapAngle(err[core::kYaw]);
+  const core::Vector6 err = core::trackingError(ctrl.reference.eta_d, eta);
   if (file_ != nullptr && tick % csv_every_ == 0U) {
     writeRow(tick, ctrl, eta, nu, err, thrust_n);
   }

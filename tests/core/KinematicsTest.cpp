@@ -76,5 +76,25 @@ TEST(KinematicsTest, WrapAngleRangeIsHalfOpen) {
   EXPECT_NEAR(wrapAngle(kPi - 1e-3 - (-kPi + 1e-3)), -2e-3, 1e-12);  // error across ±π is short
 }
 
+// e = ηd − η: roll and yaw take the short way round ±π; x, y, z and pitch are plain differences.
+TEST(KinematicsTest, TrackingErrorWrapsRollAndYawOnly) {
+  Vector6 eta_d;
+  eta_d << 10.0, -2.0, 30.0, kPi - 0.1, 0.4, kPi - 0.05;  // [m, rad]
+  Vector6 eta;
+  eta << -5.0, 1.0, 2.0, -kPi + 0.1, -0.3, -kPi + 0.05;
+  const Vector6 e = trackingError(eta_d, eta);
+  EXPECT_EQ(e[kX], 15.0);
+  EXPECT_EQ(e[kY], -3.0);
+  EXPECT_EQ(e[kZ], 28.0);
+  EXPECT_NEAR(e[kRoll], -0.2, 1e-12);  // not 2π − 0.2
+  EXPECT_EQ(e[kPitch], 0.4 - -0.3);    // never wrapped
+  EXPECT_NEAR(e[kYaw], -0.1, 1e-12);
+  // Bit for bit the expression the controllers used to write out.
+  Vector6 by_hand = eta_d - eta;
+  by_hand[kRoll] = wrapAngle(by_hand[kRoll]);
+  by_hand[kYaw] = wrapAngle(by_hand[kYaw]);
+  EXPECT_EQ(e, by_hand);
+}
+
 }  // namespace
 }  // namespace auv::core

@@ -120,9 +120,7 @@ ControllerOutput NnController::step(const ReferenceSample& ref, const Measuremen
   const Matrix6J j = jacobian(meas.eta);
   Vector6 eta_dot;
   eta_dot.noalias() = j * meas.nu;
-  Vector6 e = ref.eta_d - meas.eta;
-  e[kRoll] = wrapAngle(e[kRoll]);
-  e[kYaw] = wrapAngle(e[kYaw]);
+  const Vector6 e = trackingError(ref.eta_d, meas.eta);
   const Vector6 e_dot = ref.eta_d_dot - eta_dot;
   const Vector6 r = e_dot + params_.lambda.cwiseProduct(e);
 
