@@ -1,24 +1,14 @@
 // FirmwareConfig.hpp — everything auv_fw reads at start-up, from one TOML file (config/firmware/*.toml) and
-// the controller, thruster and trajectory files it names (paths relative to it). The offline runner and the
-// simulator's scenarios name the same file, so the controller that runs offline is the one that is flashed.
-// Schema (every key checked, unknown keys are errors, "opt" keys keep the default shown):
-//
-//   [firmware]  name (string, required), controller, thrusters, trajectory (paths, required),
-//               initial_eta = [6] (opt, zeros): reference rest pose until the first arming [m, rad]
-//   [can]       interface (string, opt "vcan0", 1..15 characters)
-//   [loop]      timing = "free_running" | "lock_step" (opt "free_running")
-//               fifo_priority 0..99 (opt 80; 0 = no SCHED_FIFO), cpu −1..1023 (opt −1 = no pinning)
-//               lock_step_poll_s (0, 0.1] (opt 0.001): longest wait for a frame in lock-step [s]
-//   [safety]    nav_timeout_s, stall_timeout_s (0, 10] (opt 0.02, 0.005) [s]; boot_fresh_samples 0..10⁶ (opt
-//   10)
-//               lock_step_nav_timeout_s, lock_step_stall_timeout_s (0, 60] (opt 0.5, 0.5) [s]: the same
-//               bounds in lock-step, where the peer (a simulator, possibly inside User-Mode Linux) sets the
-//               pace
-//   [telemetry] every 1..10⁶ (opt 20): one CSV row per N answered samples (lock-step) or iterations;
-//               status_every 1..1000 (opt 10): ControllerStatus every N iterations
-// The loop period is the controller's dt_s; controller, trajectory and allocation dt_s must be equal.
+// the controller, thruster and trajectory files it names (paths relative to the file that names them). The
+// offline runner and the simulator's scenarios name the same file, so the controller that runs offline is
+// the one that is flashed. The keys, types, units, ranges and defaults are the parameter tables in
+// FirmwareConfig.cpp, printed as docs/config-schema.md (`auv_fw --print-schema`); every key is checked and
+// unknown keys are errors. A firmware file may include another one (`include = "…"`, TomlFile.hpp), and
+// [loop] rate_hz is the only statement of the loop rate: the controller's, trajectory's and allocation's
+// dt_s are 1/rate_hz (LoopPeriod.hpp). How the files fit together: docs/configuration.md.
 #pragma once
 
+#include <ostream>
 #include <string>
 
 #include "app/ControllerNode.hpp"
@@ -29,6 +19,11 @@ namespace auv::config {
 
 enum class LoopTiming : std::uint8_t { kFreeRunning, kLockStep };
 
+/// Accepted [loop] rate_hz [Hz]: from the slowest step the controller, trajectory and allocation accept
+/// (0.1 s) to 10 kHz.
+inline constexpr int kMinLoopRate_hz = 10;
+inline constexpr int kMaxLoopRate_hz = 10'000;
+
 struct FirmwareConfig {
   std::string file;  //!< this file
   std::string name;
@@ -38,6 +33,7 @@ struct FirmwareConfig {
 
   std::string can_interface = "vcan0";
 
+  int rate_hz = 0;  //!< [loop] rate_hz, required [Hz]
   LoopTiming timing = LoopTiming::kFreeRunning;
   int fifo_priority = 80;
   int cpu = -1;
@@ -52,7 +48,7 @@ struct FirmwareConfig {
   std::uint32_t telemetry_every = 20U;
   std::uint32_t status_every = 10U;
 
-  /// Loop period = controller dt [s].
+  /// Loop period = 1/rate_hz = controller dt [s].
   [[nodiscard]] double periodS() const { return core.controller.dt_s; }
   /// The controller node's configuration for the given timing (lock-step uses the lock_step_* bounds).
   [[nodiscard]] app::ControllerNodeConfig nodeConfig(LoopTiming t) const;
@@ -60,5 +56,8 @@ struct FirmwareConfig {
 
 /// Parse + validate the file and the files it names. Nothing partial; every error names file, key, reason.
 [[nodiscard]] Loaded<FirmwareConfig> loadFirmware(const std::string& path);
+
+/// The firmware file's schema as Markdown sections (part of printSchemaMarkdown).
+void printFirmwareSchema(std::ostream& out);
 
 }  // namespace auv::config

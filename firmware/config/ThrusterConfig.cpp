@@ -1,4 +1,5 @@
-// ThrusterConfig.cpp — TOML → thruster layout + allocation settings, with the rank-6 check on B.
+// ThrusterConfig.cpp — TOML → thruster layout + allocation settings: one parameter table per section
+// (ParamTable.hpp), then the checks between keys (unique names, ±1 signs, weights per thruster, rank 6 of B).
 #include "config/ThrusterConfig.hpp"
 
 #include <Eigen/SVD>
@@ -9,41 +10,77 @@
 #include <utility>
 #include <vector>
 
+#include "config/ParamTable.hpp"
 #include "config/TomlFile.hpp"
 #include "core/allocation/ThrusterEffectiveness.hpp"
 
 namespace auv::config {
 namespace {
 
+static_assert(core::kMaxThrusters == 8, "the [[thruster]] heading of the schema states the capacity");
+
 constexpr std::array<EnumName<core::ThrustCurveKind>, 2> kCurveNames{{
     {"quadratic", core::ThrustCurveKind::kQuadratic},
     {"t200", core::ThrustCurveKind::kT200},
 }};
 
+using T = core::ThrusterParams;
+using A = core::AllocationParams;
+
+constexpr std::array<Param<T>, 9> kThruster{{
+    documented<T>("name", ParamKind::kString, Presence::kRequired, "", "name used in logs",
+                  "non-empty, unique in the file"),
+    numbers<&T::position_m>("position_m", Presence::kRequired, NumberCheck::anyFinite(), "m",
+                            "[x, y, z] body FRD about CO"),
+    unitVector3<&T::direction>("direction", Presence::kRequired,
+                               "thrust direction for a positive command; a non-unit vector is rejected as a "
+                               "probable typo, not normalised"),
+    withRangeNote(number<&T::direction_sign>("direction_sign", Presence::kRequired, NumberCheck::anyFinite(),
+                                             "-", "propeller handedness / wiring"),
+                  "+1 or -1"),
+    number<&T::max_forward_thrust_n>("max_forward_thrust_n", Presence::kRequired, NumberCheck::positive(),
+                                     "N", "thrust at command +1"),
+    number<&T::max_reverse_thrust_n>("max_reverse_thrust_n", Presence::kRequired, NumberCheck::positive(),
+                                     "N", "|thrust| at command -1"),
+    number<&T::deadband_command>("deadband_command", Presence::kRequired, NumberCheck::halfOpen(0.0, 1.0),
+                                 "-", "|command| up to this gives no thrust"),
+    number<&T::rate_limit_n_per_s>("rate_limit_n_per_s", Presence::kRequired, NumberCheck::nonNegative(),
+                                   "N/s", "largest |dT/dt|; 0 = unlimited"),
+    choice<&T::curve, kCurveNames>("curve", Presence::kRequired, "thrust curve: command → thrust"),
+}};
+
+constexpr std::array<Param<A>, 4> kAllocation{{
+    documented<A>("weights", ParamKind::kNumbers, Presence::kOptional, "-",
+                  "cost weights w_i of Σ w_i f_i², one per thruster; default all 1",
+                  "one per [[thruster]], each > 0"),
+    integer<&A::max_redistribution_iterations>("max_redistribution_iterations", Presence::kOptional, 1,
+                                               core::kMaxThrusters, "-", "bound of the redistribution loop"),
+    number<&A::dt_s>("dt_s", Presence::kOptional, NumberCheck::leftOpen(0.0, kMaxAllocationStep_s), "s",
+                     "step of the rate limit; through a firmware file it is 1/[loop] rate_hz (leave it out; "
+                     "if given it must be equal)"),
+    number<&A::characteristic_length_m>("characteristic_length_m", Presence::kOptional,
+                                        NumberCheck::nonNegative(), "m",
+                                        "lever arm of the wrench-direction metric; 0 = RMS lever arm"),
+}};
+
 void readThruster(TomlReader& t, core::ThrusterParams& p, std::string& name) {
   t.readString("name", name, Presence::kRequired);
-  t.readVector("position_m", p.position_m, Presence::kRequired);
-  t.readUnitVector3("direction", p.direction, Presence::kRequired);
-  double sign = p.direction_sign;
-  if (t.readDouble("direction_sign", sign, Presence::kRequired)) {
-    if (sign == 1.0 || sign == -1.0) {
-      p.direction_sign = sign;
-    } else {
-      t.error("direction_sign", "must be +1 or -1, got " + formatNumber(sign) + t.lineOf("direction_sign"));
-    }
+  std::array<bool, kThruster.size()> ok{};
+  readParams<T>(t, kThruster, p, ok);
+  if (ok[3] && t.has("direction_sign") && p.direction_sign != 1.0 && p.direction_sign != -1.0) {
+    t.error("direction_sign",
+            "must be +1 or -1, got " + formatNumber(p.direction_sign) + t.lineOf("direction_sign"));
   }
-  t.readDouble("max_forward_thrust_n", p.max_forward_thrust_n, Presence::kRequired, NumberCheck::positive());
-  t.readDouble("max_reverse_thrust_n", p.max_reverse_thrust_n, Presence::kRequired, NumberCheck::positive());
-  t.readDouble("deadband_command", p.deadband_command, Presence::kRequired, NumberCheck::halfOpen(0.0, 1.0));
-  t.readDouble("rate_limit_n_per_s", p.rate_limit_n_per_s, Presence::kRequired, NumberCheck::nonNegative());
-  t.readEnum("curve", p.curve, Presence::kRequired, kCurveNames);
   t.finish();
 }
 
 /// `count` = number of thrusters the weights must match; 0 when the [[thruster]] list itself is broken.
-void readAllocation(TomlReader& root, int count, core::AllocationParams& a) {
+void readAllocation(TomlReader& root, int count, core::AllocationParams& a, const LoopPeriod* loop) {
   std::optional<TomlReader> t = root.table("allocation", Presence::kOptional);
   if (!t) {
+    if (loop != nullptr) {
+      a.dt_s = loop->dt_s;
+    }
     return;
   }
   if (count > 0) {
@@ -57,11 +94,8 @@ void readAllocation(TomlReader& root, int count, core::AllocationParams& a) {
   } else {
     t->ignore("weights");  // its size cannot be checked against a broken [[thruster]] list (already an error)
   }
-  t->readInt("max_redistribution_iterations", a.max_redistribution_iterations, Presence::kOptional, 1,
-             core::kMaxThrusters);
-  t->readDouble("dt_s", a.dt_s, Presence::kOptional, NumberCheck::leftOpen(0.0, kMaxAllocationStep_s));
-  t->readDouble("characteristic_length_m", a.characteristic_length_m, Presence::kOptional,
-                NumberCheck::nonNegative());
+  readParams<A>(*t, kAllocation, a);
+  applyLoopPeriod(*t, loop, a.dt_s);
   t->finish();
 }
 
@@ -85,7 +119,7 @@ void checkRank(TomlReader& root, const core::ThrusterLayout& layout) {
 
 }  // namespace
 
-void readThrusterConfig(TomlReader& reader, ThrusterConfig& out) {
+void readThrusterConfig(TomlReader& reader, ThrusterConfig& out, const LoopPeriod* loop) {
   const std::size_t errors_before = reader.errorCount();
   std::vector<TomlReader> entries =
       reader.tableArray("thruster", Presence::kRequired, 1, static_cast<std::size_t>(core::kMaxThrusters));
@@ -108,7 +142,7 @@ void readThrusterConfig(TomlReader& reader, ThrusterConfig& out) {
     }
   }
 
-  readAllocation(reader, list_shape_ok ? count : 0, out.allocation);
+  readAllocation(reader, list_shape_ok ? count : 0, out.allocation, loop);
   // Rank only means something for a list that read cleanly.
   if (reader.errorCount() == errors_before && count > 0) {
     checkRank(reader, out.layout);
@@ -116,7 +150,7 @@ void readThrusterConfig(TomlReader& reader, ThrusterConfig& out) {
   reader.finish();
 }
 
-Loaded<ThrusterConfig> loadThrusters(const std::string& path) {
+Loaded<ThrusterConfig> loadThrusters(const std::string& path, const LoopPeriod* loop) {
   std::vector<ConfigError> errors;
   const std::optional<toml::table> doc = parseTomlFile(path, errors);
   if (!doc) {
@@ -124,8 +158,16 @@ Loaded<ThrusterConfig> loadThrusters(const std::string& path) {
   }
   ThrusterConfig cfg{};
   TomlReader root(*doc, path, "", errors);
-  readThrusterConfig(root, cfg);
+  readThrusterConfig(root, cfg, loop);
   return Loaded<ThrusterConfig>::fromParts(std::move(cfg), std::move(errors));
+}
+
+void printThrusterSchema(std::ostream& out) {
+  printSection<T>(
+      out, "`[[thruster]]` (1 to 8 entries)",
+      "Frame: body FRD (x forward, y starboard, z down), positions about the body-frame origin CO.",
+      kThruster, core::ThrusterParams{});
+  printSection<A>(out, "`[allocation]` (optional)", "", kAllocation, core::AllocationParams{});
 }
 
 }  // namespace auv::config

@@ -25,8 +25,17 @@ bool TomlReader::has(std::string_view key) const {
   return table_->get(key) != nullptr;
 }
 
+std::string TomlReader::sourceOf(std::string_view key) const {
+  const std::string_view own = key.substr(0, key.find('['));
+  const toml::node* node = own.empty() ? nullptr : table_->get(own);
+  if (node != nullptr && node->source().path != nullptr && !node->source().path->empty()) {
+    return *node->source().path;
+  }
+  return file_;
+}
+
 void TomlReader::error(std::string_view key, std::string reason) {
-  errors_->push_back(ConfigError{file_, keyPath(key), std::move(reason)});
+  errors_->push_back(ConfigError{sourceOf(key), keyPath(key), std::move(reason)});
 }
 
 std::string TomlReader::lineOf(const toml::node& node) {

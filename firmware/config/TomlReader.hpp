@@ -52,8 +52,11 @@ class TomlReader {
   [[nodiscard]] std::string keyPath(std::string_view key) const;
   /// True when the key exists here (does not count as reading it).
   [[nodiscard]] bool has(std::string_view key) const;
-  /// Record a problem found by the caller (cross-field checks). `key` is relative to this table.
+  /// Record a problem found by the caller (cross-field checks). `key` is relative to this table. The error
+  /// names the file the key's value came from (a document merged from an include: TomlFile.hpp), else file().
   void error(std::string_view key, std::string reason);
+  /// The file a key of this table was written in (file() when absent or unknown); "kv[2]" looks up "kv".
+  [[nodiscard]] std::string sourceOf(std::string_view key) const;
   /// " (line N)" for a key of this table (to end a reason with), "" when the key is absent.
   [[nodiscard]] std::string lineOf(std::string_view key) const;
   /// Errors recorded so far in the shared list (all readers of the document).

@@ -1,4 +1,5 @@
-// TrajectoryConfig.cpp — TOML → core::ReferenceParams (schema in the header).
+// TrajectoryConfig.cpp — TOML → core::ReferenceParams: one parameter table per section (ParamTable.hpp);
+// the mode-dependent presence and the pitch limits are checked here, after the tables are read.
 #include "config/TrajectoryConfig.hpp"
 
 #include <array>
@@ -9,10 +10,17 @@
 #include <utility>
 #include <vector>
 
+#include "config/ParamTable.hpp"
 #include "config/TomlFile.hpp"
 
 namespace auv::config {
 namespace {
+
+using R = core::ReferenceParams;
+using Sq = core::SquareWaveParams;
+using Wl = core::WaypointListParams;
+using Wp = core::Waypoint;
+using Fi = core::ReferenceFilterParams;
 
 constexpr std::array<EnumName<core::ReferenceMode>, 3> kModeNames{{
     {"hold", core::ReferenceMode::kHold},
@@ -21,6 +29,54 @@ constexpr std::array<EnumName<core::ReferenceMode>, 3> kModeNames{{
 }};
 
 constexpr double kHalfPi = std::numbers::pi / 2.0;  //!< ZYX Euler singularity at θ = ±π/2 [rad]
+
+constexpr std::string_view kPose = "m (x, y, z), rad (φ, θ, ψ)";
+
+constexpr std::array<Param<R>, 2> kRoot{{
+    choice<&R::mode, kModeNames>("mode", Presence::kRequired,
+                                 "which reference: a held pose, a per-DOF square wave or a waypoint list"),
+    number<&R::dt_s>("dt_s", Presence::kOptional, NumberCheck::leftOpen(0.0, kMaxReferenceStep_s), "s",
+                     "generator step; through a firmware file it is 1/[loop] rate_hz (leave it out; if "
+                     "given it must be equal)"),
+}};
+
+constexpr std::array<Param<Fi>, 1> kFilter{{
+    numbers<&Fi::bandwidth_rad_s>("bandwidth_rad_s", Presence::kRequired, NumberCheck::positive(), "rad/s",
+                                  "ω of the critically damped filter ω³/(s+ω)³, per DOF"),
+}};
+
+constexpr std::array<Param<R>, 1> kHold{{
+    withRangeNote(numbers<&R::hold_eta>("eta", Presence::kRequired, NumberCheck::anyFinite(), kPose,
+                                        "the pose to hold [x y z φ θ ψ]"),
+                  "each finite; |θ| < π/2"),
+}};
+
+constexpr std::array<Param<Sq>, 4> kSquareWave{{
+    withRangeNote(numbers<&Sq::amplitude>("amplitude", Presence::kRequired, NumberCheck::nonNegative(), kPose,
+                                          "half peak-to-peak, per DOF"),
+                  "each >= 0; |offset_θ| + amplitude_θ < π/2"),
+    numbers<&Sq::period_s>("period_s", Presence::kRequired, NumberCheck::positive(), "s",
+                           "full period, per DOF"),
+    numbers<&Sq::phase_s>("phase_s", Presence::kOptional, NumberCheck::anyFinite(), "s",
+                          "time shift, per DOF"),
+    numbers<&Sq::offset>("offset", Presence::kOptional, NumberCheck::anyFinite(), kPose,
+                         "level the wave is centred on, per DOF"),
+}};
+
+constexpr std::array<Param<Wl>, 2> kWaypoints{{
+    boolean<&Wl::loop>("loop", Presence::kOptional, "start again with the first point after the last"),
+    documented<Wl>("point", ParamKind::kTables, Presence::kRequired, "",
+                   "the targets in order: [[waypoints.point]] tables (next section)", "1 to 32 tables"),
+}};
+static_assert(core::kMaxWaypoints == 32, "the range note of waypoints.point states the capacity");
+
+constexpr std::array<Param<Wp>, 2> kPoint{{
+    withRangeNote(numbers<&Wp::eta>("eta", Presence::kRequired, NumberCheck::anyFinite(), kPose,
+                                    "target pose [x y z φ θ ψ]"),
+                  "each finite; |θ| < π/2"),
+    number<&Wp::dwell_s>("dwell_s", Presence::kRequired, NumberCheck::positive(), "s",
+                         "how long this target is the filter input"),
+}};
 
 Presence requiredIf(bool condition) {
   return condition ? Presence::kRequired : Presence::kOptional;
@@ -34,39 +90,28 @@ void checkPitch(TomlReader& t, std::string_view key, double pitch_rad) {
   }
 }
 
-void readFilter(TomlReader& root, core::ReferenceParams& p) {
-  std::optional<TomlReader> t = root.table("filter", Presence::kRequired);
-  if (!t) {
-    return;
-  }
-  t->readVector("bandwidth_rad_s", p.filter.bandwidth_rad_s, Presence::kRequired, NumberCheck::positive());
-  t->finish();
-}
-
-void readHold(TomlReader& root, core::ReferenceParams& p, bool mode_ok) {
+void readHold(TomlReader& root, R& p, bool mode_ok) {
   std::optional<TomlReader> t =
       root.table("hold", requiredIf(mode_ok && p.mode == core::ReferenceMode::kHold));
   if (!t) {
     return;
   }
-  if (t->readVector("eta", p.hold_eta, Presence::kRequired)) {
+  if (readParams<R>(*t, kHold, p)) {
     checkPitch(*t, "eta", p.hold_eta(core::kPitch));
   }
   t->finish();
 }
 
-void readSquareWave(TomlReader& root, core::ReferenceParams& p, bool mode_ok) {
+void readSquareWave(TomlReader& root, R& p, bool mode_ok) {
   std::optional<TomlReader> t =
       root.table("square_wave", requiredIf(mode_ok && p.mode == core::ReferenceMode::kSquareWave));
   if (!t) {
     return;
   }
-  core::SquareWaveParams& s = p.square;
-  bool ok = t->readVector("amplitude", s.amplitude, Presence::kRequired, NumberCheck::nonNegative());
-  t->readVector("period_s", s.period_s, Presence::kRequired, NumberCheck::positive());
-  t->readVector("phase_s", s.phase_s, Presence::kOptional);
-  ok = t->readVector("offset", s.offset, Presence::kOptional) && ok;
-  if (ok) {
+  Sq& s = p.square;
+  std::array<bool, kSquareWave.size()> ok{};
+  readParams<Sq>(*t, kSquareWave, s, ok);
+  if (ok[0] && ok[3]) {  // amplitude and offset
     const double extreme = std::abs(s.offset(core::kPitch)) + s.amplitude(core::kPitch);
     if (!(extreme < kHalfPi)) {
       t->error("amplitude",
@@ -77,22 +122,23 @@ void readSquareWave(TomlReader& root, core::ReferenceParams& p, bool mode_ok) {
   t->finish();
 }
 
-void readWaypoints(TomlReader& root, core::ReferenceParams& p, bool mode_ok) {
+void readWaypoints(TomlReader& root, R& p, bool mode_ok) {
   std::optional<TomlReader> t =
       root.table("waypoints", requiredIf(mode_ok && p.mode == core::ReferenceMode::kWaypoints));
   if (!t) {
     return;
   }
-  core::WaypointListParams& w = p.waypoints;
-  t->readBool("loop", w.loop, Presence::kOptional);
+  Wl& w = p.waypoints;
+  readParams<Wl>(*t, kWaypoints, w);
   std::vector<TomlReader> points =
       t->tableArray("point", Presence::kRequired, 1, static_cast<std::size_t>(core::kMaxWaypoints));
   for (std::size_t i = 0; i < points.size(); ++i) {
-    core::Waypoint& wp = w.points[i];
-    if (points[i].readVector("eta", wp.eta, Presence::kRequired)) {
+    Wp& wp = w.points[i];
+    std::array<bool, kPoint.size()> ok{};
+    readParams<Wp>(points[i], kPoint, wp, ok);
+    if (ok[0]) {
       checkPitch(points[i], "eta", wp.eta(core::kPitch));
     }
-    points[i].readDouble("dwell_s", wp.dwell_s, Presence::kRequired, NumberCheck::positive());
     points[i].finish();
   }
   w.count = static_cast<int>(points.size());
@@ -101,19 +147,22 @@ void readWaypoints(TomlReader& root, core::ReferenceParams& p, bool mode_ok) {
 
 }  // namespace
 
-void readTrajectoryConfig(TomlReader& reader, core::ReferenceParams& out) {
+void readTrajectoryConfig(TomlReader& reader, core::ReferenceParams& out, const LoopPeriod* loop) {
   // When the mode itself is missing or misspelt, no mode section is demanded (one error, not two).
-  const bool mode_ok =
-      reader.readEnum("mode", out.mode, Presence::kRequired, kModeNames) && reader.has("mode");
-  reader.readDouble("dt_s", out.dt_s, Presence::kOptional, NumberCheck::leftOpen(0.0, kMaxReferenceStep_s));
-  readFilter(reader, out);
+  const bool mode_ok = kRoot[0].read(reader, kRoot[0], out) && reader.has("mode");
+  readParams<R>(reader, std::span(kRoot).subspan(1), out);
+  applyLoopPeriod(reader, loop, out.dt_s);
+  if (std::optional<TomlReader> t = reader.table("filter", Presence::kRequired)) {
+    readParams<Fi>(*t, kFilter, out.filter);
+    t->finish();
+  }
   readHold(reader, out, mode_ok);
   readSquareWave(reader, out, mode_ok);
   readWaypoints(reader, out, mode_ok);
   reader.finish();
 }
 
-Loaded<core::ReferenceParams> loadTrajectory(const std::string& path) {
+Loaded<core::ReferenceParams> loadTrajectory(const std::string& path, const LoopPeriod* loop) {
   std::vector<ConfigError> errors;
   const std::optional<toml::table> doc = parseTomlFile(path, errors);
   if (!doc) {
@@ -121,8 +170,21 @@ Loaded<core::ReferenceParams> loadTrajectory(const std::string& path) {
   }
   core::ReferenceParams params{};
   TomlReader root(*doc, path, "", errors);
-  readTrajectoryConfig(root, params);
+  readTrajectoryConfig(root, params, loop);
   return Loaded<core::ReferenceParams>::fromParts(params, std::move(errors));
+}
+
+void printTrajectorySchema(std::ostream& out) {
+  const R d{};
+  printSection<R>(out, "Top level", "", kRoot, d);
+  printSection<Fi>(out, "`[filter]` (required)", "", kFilter, d.filter);
+  printSection<R>(out, "`[hold]` (required when mode = \"hold\")", "", kHold, d);
+  printSection<Sq>(out, "`[square_wave]` (required when mode = \"square_wave\")",
+                   "Each DOF: level = offset + amplitude · (+1 on the first half period, −1 on the second), "
+                   "then the filter.",
+                   kSquareWave, d.square);
+  printSection<Wl>(out, "`[waypoints]` (required when mode = \"waypoints\")", "", kWaypoints, d.waypoints);
+  printSection<Wp>(out, "`[[waypoints.point]]` (1 to 32 entries)", "", kPoint, core::Waypoint{});
 }
 
 }  // namespace auv::config

@@ -80,7 +80,7 @@ const BadCase kCases[] = {
   {"SymmetricInit", Loader::kController, kPaper, false,
    "v_range = 0.5", "v_range = 0.0", "init", "identical forever"},
   {"DtOutOfRange", Loader::kController, kPaper, false,
-   "dt_s = 0.001", "dt_s = 0.5", "dt_s", "must be in (0, 0.1], got 0.5"},
+   "mode = \"nn\"", "mode = \"nn\"\ndt_s = 0.5", "dt_s", "must be in (0, 0.1], got 0.5"},
   {"MalformedToml", Loader::kController, "malformed.toml", true, "", "", "", "TOML syntax error at line 9"},
   // --- thrusters ---------------------------------------------------------------------------------------
   {"NonUnitDirection", Loader::kThrusters, kRov, false,
