@@ -46,6 +46,14 @@ auv_add_gtests(DIR ${CMAKE_CURRENT_SOURCE_DIR}/core/nn LIBS auv_core)
 auv_add_gtests(DIR ${CMAKE_CURRENT_SOURCE_DIR}/core/reference LIBS auv_core)
 auv_add_gtests(DIR ${CMAKE_CURRENT_SOURCE_DIR}/core/allocation LIBS auv_core)
 auv_add_gtests(DIR ${CMAKE_CURRENT_SOURCE_DIR}/config LIBS auv_config)
+# docs/config-schema.md is what `auv_fw --print-schema` prints (tests/config/schema_doc.cmake).
+if(TARGET auv_fw)
+  add_test(NAME ConfigSchema.CommittedDocIsWhatAuvFwPrints
+    COMMAND ${CMAKE_COMMAND} -DFW=$<TARGET_FILE:auv_fw> -DDOC=${PROJECT_SOURCE_DIR}/docs/config-schema.md
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/config_schema "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/config/schema_doc.cmake)
+  set_tests_properties(ConfigSchema.CommittedDocIsWhatAuvFwPrints PROPERTIES LABELS unit)
+endif()
 auv_add_gtests(DIR ${CMAKE_CURRENT_SOURCE_DIR}/protocol LIBS auv_protocol auv_hal)
 auv_add_gtests(DIR ${CMAKE_CURRENT_SOURCE_DIR}/app LIBS auv_app auv_hal_inproc auv_config)
 auv_add_gtests(DIR ${CMAKE_CURRENT_SOURCE_DIR}/firmware/runtime LIBS auv_fw_runtime)

@@ -20,6 +20,7 @@
 #include "app/ControlLaw.hpp"
 #include "app/ControllerNode.hpp"
 #include "config/FirmwareConfig.hpp"
+#include "config/Schema.hpp"
 #include "hal/linux/MonotonicClock.hpp"
 #include "hal/linux/RealtimeSetup.hpp"
 #include "hal/linux/SdNotify.hpp"
@@ -85,6 +86,13 @@ int main(int argc, char** argv) {
   app.add_flag("--no-rt", no_rt, "do not ask for mlockall, SCHED_FIFO or CPU affinity");
   app.add_flag("--check-config", check_config,
                "load and validate the configuration, then exit (0 valid, 1 rejected); opens nothing");
+  app.add_flag_callback(
+      "--print-schema",
+      [] {
+        auv::config::printSchemaMarkdown(std::cout);
+        throw CLI::Success();
+      },
+      "print the configuration schema (Markdown, docs/config-schema.md) and exit; needs no -c");
   CLI11_PARSE(app, argc, argv);
 
   // 1. Configuration: every error, then nothing starts.
