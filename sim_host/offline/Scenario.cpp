@@ -1,4 +1,5 @@
-// Scenario.cpp — see Scenario.hpp.
+// Scenario.cpp — see Scenario.hpp. One parameter table per section (config/ParamTable.hpp), then the checks
+// between keys and against the files the scenario names.
 #include "sim_host/offline/Scenario.hpp"
 
 #include <array>
@@ -7,6 +8,7 @@
 #include <filesystem>
 
 #include "config/ConfigPath.hpp"
+#include "config/ParamTable.hpp"
 #include "config/TomlFile.hpp"
 #include "config/TomlReader.hpp"
 
@@ -55,18 +57,127 @@ std::string shortest(double v) {
   return std::string(buf, r.ptr);
 }
 
+using config::Param;
+using config::ParamKind;
+using Oc = OceanCurrentParams;
+using Sn = SensorNoiseParams;
+
+constexpr std::string_view kPose = "m (x, y, z), rad (φ, θ, ψ)";
+constexpr std::string_view kRates = "m/s (u, v, w), rad/s (p, q, r)";
+
+constexpr std::array<Param<Scenario>, 8> kScenarioRows{{
+    config::text<&Scenario::name>("name", Presence::kRequired, "short name, used for output folders"),
+    config::text<&Scenario::description>("description", Presence::kOptional, "one line for reports", true),
+    config::choice<&Scenario::vehicle, kVehicles>("vehicle", Presence::kRequired, "the simulated plant"),
+    config::number<&Scenario::duration_s>("duration_s", Presence::kRequired,
+                                          NumberCheck::leftOpen(0.0, 86400.0), "s", "simulated time"),
+    config::withRangeNote(
+        config::number<&Scenario::transient_s>("transient_s", Presence::kOptional, NumberCheck::nonNegative(),
+                                               "s", "metrics ignore t < transient_s"),
+        ">= 0, < duration_s"),
+    config::text<&Scenario::firmware_file>("firmware", Presence::kRequired,
+                                           "firmware file (config/firmware/), relative to this file"),
+    config::text<&Scenario::thrusters_file>("thrusters", Presence::kRequired,
+                                            "the plant's true thruster file, relative to this file"),
+    config::documented<Scenario>("controllers", ParamKind::kString, Presence::kOptional, "",
+                                 "controllers to run, an array of strings",
+                                 "1 to 3 of \"nn\", \"pd\", \"ct\""),
+}};
+
+constexpr std::array<Param<Scenario>, 4> kPlantRows{{
+    config::choice<&Scenario::variant, kVariants>("variant", Presence::kOptional, "NPS AUV model variant"),
+    config::integer<&Scenario::plant_substeps>("substeps", Presence::kOptional, 1, 100, "-",
+                                               "RK4 steps per control period"),
+    config::numbers<&Scenario::initial_eta>("initial_eta", Presence::kOptional, NumberCheck::anyFinite(),
+                                            kPose, "start pose"),
+    config::numbers<&Scenario::initial_nu>("initial_nu", Presence::kOptional, NumberCheck::anyFinite(),
+                                           kRates, "start velocity (body)"),
+}};
+
+constexpr std::array<Param<Scenario>, 3> kThrusterModelRows{{
+    config::choice<&Scenario::thruster_dynamics, kDynamics>("dynamics", Presence::kOptional,
+                                                            "thrust response to a command"),
+    config::number<&Scenario::thruster_time_constant_s>("time_constant_s", Presence::kOptional,
+                                                        NumberCheck::nonNegative(), "s",
+                                                        "first-order lag (dynamics = \"first_order\")"),
+    config::number<&Scenario::command_timeout_s>("command_timeout_s", Presence::kOptional,
+                                                 NumberCheck::nonNegative(), "s",
+                                                 "ESC failsafe: zero thrust without a command for this long"),
+}};
+
+constexpr std::array<Param<Oc>, 12> kCurrentRows{{
+    config::choice<&Oc::mode, kCurrentModes>("mode", Presence::kRequired, "constant or Gauss-Markov current"),
+    config::number<&Oc::speed_m_s>("speed_m_s", Presence::kRequired, NumberCheck::closed(0.0, 5.0), "m/s",
+                                   "mean horizontal speed"),
+    config::number<&Oc::direction_rad>("direction_rad", Presence::kRequired, NumberCheck::anyFinite(), "rad",
+                                       "mean direction"),
+    config::number<&Oc::vertical_m_s>("vertical_m_s", Presence::kOptional, NumberCheck::closed(-1.0, 1.0),
+                                      "m/s", "vertical speed (NED down)"),
+    config::number<&Oc::speed_time_constant_s>("speed_time_constant_s", Presence::kOptional,
+                                               NumberCheck::positive(), "s",
+                                               "time constant of the speed process"),
+    config::number<&Oc::speed_sigma_m_s>("speed_sigma_m_s", Presence::kOptional, NumberCheck::nonNegative(),
+                                         "m/s", "stationary std of the speed"),
+    config::withRangeNote(
+        config::number<&Oc::speed_min_m_s>("speed_min_m_s", Presence::kOptional, NumberCheck::nonNegative(),
+                                           "m/s", "lowest speed"),
+        ">= 0, <= speed_max_m_s"),
+    config::number<&Oc::speed_max_m_s>("speed_max_m_s", Presence::kOptional, NumberCheck::nonNegative(),
+                                       "m/s", "highest speed"),
+    config::number<&Oc::direction_time_constant_s>("direction_time_constant_s", Presence::kOptional,
+                                                   NumberCheck::positive(), "s",
+                                                   "time constant of the direction process"),
+    config::number<&Oc::direction_sigma_rad>("direction_sigma_rad", Presence::kOptional,
+                                             NumberCheck::nonNegative(), "rad",
+                                             "stationary std of the direction"),
+    config::number<&Oc::direction_max_deviation_rad>("direction_max_deviation_rad", Presence::kOptional,
+                                                     NumberCheck::nonNegative(), "rad",
+                                                     "bound of the direction's deviation from its mean"),
+    config::integer<&Oc::seed>("seed", Presence::kOptional, 0, INT64_MAX, "-", "seed of the current's PRNG"),
+}};
+
+constexpr std::array<Param<Sn>, 5> kNoiseRows{{
+    config::numbers<&Sn::eta_sigma>("eta_sigma", Presence::kOptional, NumberCheck::nonNegative(), kPose,
+                                    "std of the η noise"),
+    config::numbers<&Sn::eta_bias>("eta_bias", Presence::kOptional, NumberCheck::anyFinite(), kPose,
+                                   "constant η bias"),
+    config::numbers<&Sn::nu_sigma>("nu_sigma", Presence::kOptional, NumberCheck::nonNegative(), kRates,
+                                   "std of the ν noise"),
+    config::numbers<&Sn::nu_bias>("nu_bias", Presence::kOptional, NumberCheck::anyFinite(), kRates,
+                                  "constant ν bias"),
+    config::integer<&Sn::seed>("seed", Presence::kOptional, 0, INT64_MAX, "-", "seed of the noise PRNG"),
+}};
+
+constexpr std::array<Param<Scenario>, 1> kOutputRows{{
+    config::number<&Scenario::csv_period_s>("csv_period_s", Presence::kOptional,
+                                            NumberCheck::closed(0.001, 10.0), "s",
+                                            "one combined-CSV row every csv_period_s"),
+}};
+
+constexpr std::array<Param<Scenario>, 2> kEscFaultRows{{
+    config::integer<&Scenario::esc_fault_thruster>("thruster", Presence::kRequired, 0,
+                                                   core::kMaxThrusters - 1, "-",
+                                                   "the thruster that fails (index into the plant's list)"),
+    config::withRangeNote(
+        config::number<&Scenario::esc_fault_at_s>("at_s", Presence::kRequired, NumberCheck::nonNegative(),
+                                                  "s", "time of the failure"),
+        ">= 0, < duration_s"),
+}};
+
+constexpr std::array<Param<Scenario>, 2> kOperatorRows{{
+    config::boolean<&Scenario::operator_enabled>(
+        "enabled", Presence::kOptional, "the simulator sends EStopArm Disarm at tick 0 and Arm at arm_at_s"),
+    config::withRangeNote(
+        config::number<&Scenario::arm_at_s>("arm_at_s", Presence::kOptional, NumberCheck::positive(), "s",
+                                            "time of the Arm frame"),
+        ">= (boot_fresh_samples + 1)/rate_hz, < duration_s"),
+}};
+
 void readScenarioTable(TomlReader& s, Scenario& out) {
-  s.readString("name", out.name, Presence::kRequired);
-  s.readString("description", out.description, Presence::kOptional, true);
-  s.readEnum("vehicle", out.vehicle, Presence::kRequired, kVehicles);
-  s.readDouble("duration_s", out.duration_s, Presence::kRequired, NumberCheck::leftOpen(0.0, 86400.0));
-  s.readDouble("transient_s", out.transient_s, Presence::kOptional, NumberCheck::nonNegative());
+  config::readParams<Scenario>(s, kScenarioRows, out);
   if (out.transient_s >= out.duration_s && out.duration_s > 0.0) {
     s.error("transient_s", "must be shorter than duration_s");
   }
-  s.readString("firmware", out.firmware_file, Presence::kRequired);
-  s.readString("thrusters", out.thrusters_file, Presence::kRequired);
-
   s.ignore("controllers");  // an array of strings: read by loadScenario below
   s.finish();
 }
@@ -113,62 +224,32 @@ config::Loaded<Scenario> loadScenario(const std::string& path) {
   }
 
   if (std::optional<TomlReader> p = root.table("plant", Presence::kOptional)) {
-    p->readEnum("variant", sc.variant, Presence::kOptional, kVariants);
-    p->readInt("substeps", sc.plant_substeps, Presence::kOptional, 1, 100);
-    p->readVector("initial_eta", sc.initial_eta, Presence::kOptional);
-    p->readVector("initial_nu", sc.initial_nu, Presence::kOptional);
+    config::readParams<Scenario>(*p, kPlantRows, sc);
     p->finish();
   }
   if (std::optional<TomlReader> t = root.table("thruster_model", Presence::kOptional)) {
-    t->readEnum("dynamics", sc.thruster_dynamics, Presence::kOptional, kDynamics);
-    t->readDouble("time_constant_s", sc.thruster_time_constant_s, Presence::kOptional,
-                  NumberCheck::nonNegative());
-    t->readDouble("command_timeout_s", sc.command_timeout_s, Presence::kOptional, NumberCheck::nonNegative());
+    config::readParams<Scenario>(*t, kThrusterModelRows, sc);
     t->finish();
   }
   if (std::optional<TomlReader> c = root.table("current", Presence::kOptional)) {
     sc.current_enabled = true;
     OceanCurrentParams& cp = sc.current;
-    c->readEnum("mode", cp.mode, Presence::kRequired, kCurrentModes);
-    c->readDouble("speed_m_s", cp.speed_m_s, Presence::kRequired, NumberCheck::closed(0.0, 5.0));
-    c->readDouble("direction_rad", cp.direction_rad, Presence::kRequired);
-    c->readDouble("vertical_m_s", cp.vertical_m_s, Presence::kOptional, NumberCheck::closed(-1.0, 1.0));
-    c->readDouble("speed_time_constant_s", cp.speed_time_constant_s, Presence::kOptional,
-                  NumberCheck::positive());
-    c->readDouble("speed_sigma_m_s", cp.speed_sigma_m_s, Presence::kOptional, NumberCheck::nonNegative());
-    c->readDouble("speed_min_m_s", cp.speed_min_m_s, Presence::kOptional, NumberCheck::nonNegative());
-    c->readDouble("speed_max_m_s", cp.speed_max_m_s, Presence::kOptional, NumberCheck::nonNegative());
-    c->readDouble("direction_time_constant_s", cp.direction_time_constant_s, Presence::kOptional,
-                  NumberCheck::positive());
-    c->readDouble("direction_sigma_rad", cp.direction_sigma_rad, Presence::kOptional,
-                  NumberCheck::nonNegative());
-    c->readDouble("direction_max_deviation_rad", cp.direction_max_deviation_rad, Presence::kOptional,
-                  NumberCheck::nonNegative());
-    std::int64_t seed = 1;
-    c->readInt("seed", seed, Presence::kOptional, 0, INT64_MAX);
-    cp.seed = static_cast<std::uint64_t>(seed);
+    config::readParams<Oc>(*c, kCurrentRows, cp);
     if (cp.speed_min_m_s > cp.speed_max_m_s) {
       c->error("speed_min_m_s", "must not exceed speed_max_m_s");
     }
     c->finish();
   }
   if (std::optional<TomlReader> n = root.table("noise", Presence::kOptional)) {
-    n->readVector("eta_sigma", sc.noise.eta_sigma, Presence::kOptional, NumberCheck::nonNegative());
-    n->readVector("eta_bias", sc.noise.eta_bias, Presence::kOptional);
-    n->readVector("nu_sigma", sc.noise.nu_sigma, Presence::kOptional, NumberCheck::nonNegative());
-    n->readVector("nu_bias", sc.noise.nu_bias, Presence::kOptional);
-    std::int64_t seed = 1;
-    n->readInt("seed", seed, Presence::kOptional, 0, INT64_MAX);
-    sc.noise.seed = static_cast<std::uint64_t>(seed);
+    config::readParams<Sn>(*n, kNoiseRows, sc.noise);
     n->finish();
   }
   if (std::optional<TomlReader> o = root.table("output", Presence::kOptional)) {
-    o->readDouble("csv_period_s", sc.csv_period_s, Presence::kOptional, NumberCheck::closed(0.001, 10.0));
+    config::readParams<Scenario>(*o, kOutputRows, sc);
     o->finish();
   }
   if (std::optional<TomlReader> f = root.table("esc_fault", Presence::kOptional)) {
-    f->readInt("thruster", sc.esc_fault_thruster, Presence::kRequired, 0, core::kMaxThrusters - 1);
-    f->readDouble("at_s", sc.esc_fault_at_s, Presence::kRequired, NumberCheck::nonNegative());
+    config::readParams<Scenario>(*f, kEscFaultRows, sc);
     if (sc.duration_s > 0.0 && sc.esc_fault_at_s >= sc.duration_s) {
       f->error("at_s", "must be shorter than scenario.duration_s");
     }
@@ -179,8 +260,7 @@ config::Loaded<Scenario> loadScenario(const std::string& path) {
     if (op->has("arm_at_s")) {
       arm_line = op->lineOf("arm_at_s");
     }
-    op->readBool("enabled", sc.operator_enabled, Presence::kOptional);
-    op->readDouble("arm_at_s", sc.arm_at_s, Presence::kOptional, NumberCheck::positive());
+    config::readParams<Scenario>(*op, kOperatorRows, sc);
     op->finish();
   }
   root.finish();

@@ -5,16 +5,13 @@
 // length and output. Paths are relative to the scenario file. Loaded and validated at start-up; every error
 // names file, key and reason, and nothing runs on a bad scenario.
 //
-// Schema (unknown keys are errors):
-//   [scenario]  name, vehicle ("npsauv" | "bluerov2_heavy"), duration_s (0, 86400], firmware, thrusters
-//               (required); description, transient_s (≥ 0, < duration_s), controllers (opt)
-//   [plant] variant, substeps, initial_eta, initial_nu      [thruster_model] dynamics, time_constant_s,
-//   command_timeout_s      [current] …      [noise] …      [output] csv_period_s
-//   [operator]  enabled (bool, opt true): the simulator sends EStopArm Disarm at tick 0 and Arm at arm_at_s;
-//               arm_at_s (opt 0.05) [s]: ≥ (firmware boot_fresh_samples + 1)·dt (after boot) and < duration_s
-//   [esc_fault] thruster (0 … count−1), at_s (≥ 0, < duration_s) [s], both required when the table is there:
-//               from at_s on that thruster produces no thrust and its ESC reports the fault in EscFeedback
-//               (sent at once and then every 10 ticks) — fault injection for the firmware's reallocation.
+// The keys, types, units, ranges and defaults are the parameter tables in Scenario.cpp
+// (config/ParamTable.hpp); unknown keys are errors. Checks between keys: transient_s and esc_fault.at_s <
+// duration_s, speed_min_m_s ≤ speed_max_m_s, esc_fault.thruster < the plant's thruster count, the plant's and
+// the firmware's thruster counts equal, and operator.arm_at_s (default 0.05 s) ≥ (boot_fresh_samples +
+// 1)/rate_hz of the firmware file (after boot) and < duration_s. [esc_fault]: from at_s on that thruster
+// produces no thrust and its ESC reports the fault in EscFeedback (sent at once and then every 10 ticks). The
+// control period is the firmware file's (docs/configuration.md §3).
 #pragma once
 
 #include <string>
