@@ -14,7 +14,7 @@
 
 namespace auv::config {
 
-/// Largest accepted tuning-law step [s] (a 10 Hz controller; the firmware runs at 1 kHz).
+/// Largest accepted tuning-law step [s] (a 10 Hz loop, the slowest [loop] rate_hz).
 inline constexpr double kMaxControllerStep_s = 0.1;
 
 /// Reads the controller schema from `reader` (a document root, or a table of another file) into `out`,
