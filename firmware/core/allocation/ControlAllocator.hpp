@@ -1,28 +1,24 @@
 // ControlAllocator.hpp — the solver half of thruster allocation (docs/allocation.md §3): body wrench τ →
 // per-thruster thrust within asymmetric and rate limits → ESC commands. Geometry comes from
-// ThrusterEffectiveness, curves from ThrustCurve. Fixed-size, no heap, bounded loops; the algorithm is
-// described in the .cpp.
+// ThrusterEffectiveness, curves from ThrustCurve; the solvers are one per file (WeightedPseudoInverse,
+// Redistribution, DirectionPreservingScaling, SpdSolve) and this class holds their state and the choice
+// between them. Fixed-size, no heap, bounded loops; the algorithm is described in the .cpp.
 #pragma once
 
 #include <cstdint>
 
 #include "core/Types.hpp"
 #include "core/allocation/AllocationResult.hpp"
+#include "core/allocation/AllocationTypes.hpp"
 #include "core/allocation/ThrusterEffectiveness.hpp"
 #include "core/allocation/ThrusterParams.hpp"
 
 namespace auv::core {
 
-/// Largest null-space dimension of a rank-6 layout: kMaxThrusters − kDof (disabling thrusters never raises
-/// it, since each removed column lowers the rank by at most one).
-inline constexpr int kMaxNullity = kMaxThrusters - kDof;
-static_assert(kMaxNullity >= 0 && kMaxNullity <= 2,
-              "the exact scaling stage enumerates vertices in at most 1 + 2 dimensions");
-
 class ControlAllocator {
  public:
-  using PseudoInverse = Eigen::Matrix<Scalar, kMaxThrusters, kDof>;
-  using NullBasis = Eigen::Matrix<Scalar, kMaxThrusters, kMaxNullity == 0 ? 1 : kMaxNullity>;
+  using PseudoInverse = ::auv::core::PseudoInverse;
+  using NullBasis = ::auv::core::NullBasis;
 
   /// Validates layout (layoutValid) and params (weights finite > 0, dt > 0, characteristic length ≥ 0),
   /// builds B, enables all thrusters, clears the rate memory. false (allocator unusable) if anything is
@@ -62,13 +58,8 @@ class ControlAllocator {
   [[nodiscard]] Scalar characteristicLength() const { return length_m_; }
 
  private:
+  /// P and the null basis for the current enabled set (WeightedPseudoInverse.hpp).
   void rebuild();
-  void weightedPseudoInverse(ThrusterMask mask, PseudoInverse& pinv, int* rank) const;
-  [[nodiscard]] ThrusterVector freeSolve(ThrusterMask free, const Vector6& r) const;
-  [[nodiscard]] ThrusterVector redistribute(const Vector6& tau, const ThrusterVector& f_u,
-                                            const ThrusterVector& lo, const ThrusterVector& hi) const;
-  [[nodiscard]] bool maxScale(const ThrusterVector& f_u, const ThrusterVector& lo, const ThrusterVector& hi,
-                              ThrusterVector& f_out) const;
   [[nodiscard]] Scalar residual(const Vector6& tau, const ThrusterVector& f) const;
 
   ThrusterLayout layout_{};

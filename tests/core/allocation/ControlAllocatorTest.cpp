@@ -1,12 +1,13 @@
-// ControlAllocatorTest.cpp — acceptance tests of the allocator (docs/allocation.md §3): exact wrench when
-// feasible, limits never exceeded under saturation, direction no worse than clipping (strictly better where
-// clipping distorts), run-time thruster removal, rank-deficient layouts, rate limits, bad input.
+// ControlAllocatorTest.cpp — acceptance tests of the allocator as a whole (docs/allocation.md §3): exact
+// wrench when feasible, limits never exceeded under saturation, direction no worse than clipping (strictly
+// better where clipping distorts), run-time thruster removal, rank-deficient layouts, rate limits, bad input.
+// Each solver it chooses between has its own test beside this one (WeightedPseudoInverseTest,
+// RedistributionTest, DirectionPreservingScalingTest, SpdSolveTest).
 #include "core/allocation/ControlAllocator.hpp"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
-#include <Eigen/SVD>
 #include <array>
 #include <cmath>
 #include <iostream>
@@ -171,109 +172,6 @@ TEST_P(AllocatorLayouts, SaturationRespectsLimitsAndNeverLosesToClipping) {
 
 INSTANTIATE_TEST_SUITE_P(Layouts, AllocatorLayouts, ::testing::ValuesIn(layouts()),
                          [](const ::testing::TestParamInfo<LayoutCase>& i) { return i.param.name; });
-
-/// Redistributed pseudo-inverse written out with a dynamic-size SVD (unit weights; disabled thrusters never
-/// free): fix every violating free
-/// thruster at its bound, re-solve the rest as a minimum-norm least-squares problem, repeat. Returns the
-/// clamped result and the number of free thrusters at the last solve.
-ThrusterVector referenceRpi(const ControlAllocator& a, const Vector6& tau, const ThrusterVector& lo,
-                            const ThrusterVector& hi, int* last_free) {
-  const EffectivenessMatrix& b = a.effectiveness();
-  ThrusterVector f = a.unconstrainedThrust(tau);
-  ThrusterVector fixed = ThrusterVector::Zero();
-  std::array<bool, kMaxThrusters> is_free{};
-  for (int i = 0; i < kMaxThrusters; ++i) {
-    is_free[static_cast<std::size_t>(i)] = a.thrusterEnabled(i);
-  }
-  *last_free = a.activeCount();
-  for (int it = 0; it < kMaxThrusters; ++it) {
-    bool violated = false;
-    for (int i = 0; i < kMaxThrusters; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      if (is_free[k] && (f(i) > hi(i) || f(i) < lo(i))) {
-        fixed(i) = f(i) > hi(i) ? hi(i) : lo(i);
-        is_free[k] = false;
-        violated = true;
-      }
-    }
-    if (!violated) {
-      break;
-    }
-    std::vector<int> cols;
-    for (int i = 0; i < kMaxThrusters; ++i) {
-      if (is_free[static_cast<std::size_t>(i)]) {
-        cols.push_back(i);
-      }
-    }
-    *last_free = static_cast<int>(cols.size());
-    if (cols.empty()) {
-      f = fixed;
-      break;
-    }
-    Eigen::MatrixXd bf(kDof, static_cast<Eigen::Index>(cols.size()));
-    for (std::size_t j = 0; j < cols.size(); ++j) {
-      bf.col(static_cast<Eigen::Index>(j)) = b.col(cols[j]);
-    }
-    const Eigen::VectorXd r = tau - b * fixed;
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(bf, Eigen::ComputeThinU | Eigen::ComputeThinV);
-    const Eigen::VectorXd y = svd.solve(r);
-    f = fixed;
-    for (std::size_t j = 0; j < cols.size(); ++j) {
-      f(cols[j]) = y(static_cast<Eigen::Index>(j));
-    }
-  }
-  return f.cwiseMax(lo).cwiseMin(hi);
-}
-
-// Pins the redistribution stage itself: wherever the reference RPI meets τ, allocate() must report
-// kRedistributed with the same thrust (the later stages would otherwise hide a wrong RPI).
-TEST(ControlAllocator, RedistributionMatchesReferenceRpi) {
-  int met = 0;
-  int kept = 0;
-  int kept_few_free = 0;  // last solve with < 6 free columns (column-rank branch)
-  double worst_n = 0.0;
-  for (const ThrusterLayout& layout : {test::blueRov2Heavy(), test::quadraticHeavy()}) {
-    ControlAllocator a;
-    ASSERT_TRUE(a.init(layout, AllocationParams{}));
-    std::mt19937 rng(7);
-    std::normal_distribution<double> nd(0.0, 1.0);
-    for (int k = 0; k < 3000; ++k) {
-      if (k == 1000 || k == 2000) {
-        a.setThrusterEnabled(k == 1000 ? 2 : 5, false);  // then 7 and 6 thrusters: rank-6 and square cases
-      }
-      Vector6 tau;
-      for (int j = 0; j < kDof; ++j) {
-        tau(j) = nd(rng) * (j < 3 ? 60.0 : 8.0);
-      }
-      ThrusterVector lo;
-      ThrusterVector hi;
-      a.thrustBounds(lo, hi);
-      const ThrusterVector f_u = a.unconstrainedThrust(tau);
-      int last_free = 0;
-      const ThrusterVector f_ref = referenceRpi(a, tau, lo, hi, &last_free);
-      const bool outside = (f_u.array() < lo.array()).any() || (f_u.array() > hi.array()).any();
-      const double tol = 1e-7 * std::max(1.0, scaledWrenchNorm(tau, a.characteristicLength()));
-      const bool ref_met = scaledWrenchNorm(a.effectiveness() * f_ref - tau, a.characteristicLength()) <= tol;
-      const AllocationResult r = a.allocate(tau);
-      a.reset();
-      if (outside && ref_met) {
-        ++met;
-        EXPECT_EQ(r.method, AllocationMethod::kRedistributed) << k;
-        worst_n = std::max(worst_n, (r.thrust_n - f_ref).cwiseAbs().maxCoeff());
-      } else if (r.method == AllocationMethod::kRedistributedBest) {
-        // τ not met, RPI result kept: it must be the reference RPI, typically from < 6 free columns.
-        ++kept;
-        kept_few_free += last_free < kDof ? 1 : 0;
-        worst_n = std::max(worst_n, (r.thrust_n - f_ref).cwiseAbs().maxCoeff());
-      }
-    }
-  }
-  std::cout << "  RPI met τ in " << met << " of 6000, RPI kept as best in " << kept << " (" << kept_few_free
-            << " from < 6 free columns), worst |Δf| " << worst_n << " N\n";
-  EXPECT_GT(met, 100);
-  EXPECT_GT(kept_few_free, 20);
-  EXPECT_LT(worst_n, 1e-9);
-}
 
 TEST(ControlAllocator, UnsaturatedIsWeightedMinimumNorm) {
   const ThrusterLayout l = test::blueRov2Heavy();
