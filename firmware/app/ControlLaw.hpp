@@ -32,18 +32,22 @@ class ControlLaw {
   virtual void setFaultedThrusters(std::uint8_t mask) { static_cast<void>(mask); }
 };
 
-/// The firmware's law: the control core as configured (ControllerMode kNn or kPd).
+/// The control core as configured: ControllerMode kNn or kPd in the firmware; the simulator also runs
+/// kComputedTorque, with its exact plant as the core::CtModel.
 class CoreControlLaw final : public ControlLaw {
  public:
-  /// False if the core rejects the configuration (unusable thruster layout).
-  [[nodiscard]] bool init(const core::CoreParams& params, const core::Vector6& initial_eta) {
+  /// False if the core rejects the configuration (unusable thruster layout, or kComputedTorque without a
+  /// model). ct_model must outlive the law; the firmware passes none.
+  [[nodiscard]] bool init(const core::CoreParams& params, const core::Vector6& initial_eta,
+                          const core::CtModel* ct_model = nullptr) {
     params_ = params;
-    return core_.init(params_, initial_eta);
+    ct_model_ = ct_model;
+    return core_.init(params_, initial_eta, ct_model_);
   }
   /// Re-initialises the core (reference at eta, weights from the configured seed), keeping the faulted
   /// thrusters out. Fixed-size: no heap.
   [[nodiscard]] bool reset(const core::Vector6& eta) override {
-    const bool ok = core_.init(params_, eta);
+    const bool ok = core_.init(params_, eta, ct_model_);
     core_.setDisabledThrusters(faulted_);
     return ok;
   }
@@ -61,6 +65,7 @@ class CoreControlLaw final : public ControlLaw {
  private:
   core::CoreParams params_{};
   core::ControlCore core_{};
+  const core::CtModel* ct_model_ = nullptr;
   std::uint8_t faulted_ = 0U;
 };
 

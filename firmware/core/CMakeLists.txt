@@ -3,6 +3,7 @@
 auv_glob_library(auv_core
   SOURCE_DIRS ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/nn
               ${CMAKE_CURRENT_SOURCE_DIR}/reference ${CMAKE_CURRENT_SOURCE_DIR}/allocation
+              ${CMAKE_CURRENT_SOURCE_DIR}/ct
   INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/..
   PUBLIC_LIBS Eigen3::Eigen
   PRIVATE_LIBS auv_embedded_flags)

@@ -3,21 +3,31 @@
 
 namespace auv::core {
 
-bool ControlCore::init(const CoreParams& params, const Vector6& initial_eta) {
+bool ControlCore::init(const CoreParams& params, const Vector6& initial_eta, const CtModel* ct_model) {
   params_ = params;
   reference_.init(params.reference, initial_eta);
   controller_.init(params.controller);
+  ct_.init(params.controller.lambda, ct_model);
   output_ = CoreOutput{};
   adaptation_hold_ = false;
-  return allocator_.init(params.thrusters, params.allocation);
+  const bool law_ok = params.controller.mode != ControllerMode::kComputedTorque || ct_.hasModel();
+  const bool allocator_ok = allocator_.init(params.thrusters, params.allocation);
+  return law_ok && allocator_ok;
 }
 
 const CoreOutput& ControlCore::step(const Measurement& measurement, std::uint64_t tick) {
+  const bool computed_torque = params_.controller.mode == ControllerMode::kComputedTorque;
+  // Reference → law.
   output_.tick = tick;
   output_.reference = reference_.step();
-  controller_.setAdaptationEnabled(!adaptation_hold_);
-  output_.control = controller_.step(output_.reference, measurement);
+  if (computed_torque) {
+    output_.control = ct_.step(output_.reference, measurement);
+  } else {
+    controller_.setAdaptationEnabled(!adaptation_hold_);
+    output_.control = controller_.step(output_.reference, measurement);
+  }
 
+  // → allocation, or the safe state.
   constexpr std::uint32_t kForceZero = kFaultNonFiniteInput | kFaultNonFiniteOutput;
   if ((output_.control.faults & kForceZero) != 0U) {
     output_.allocation = AllocationResult{};  // zero thrust, zero command
@@ -28,6 +38,11 @@ const CoreOutput& ControlCore::step(const Measurement& measurement, std::uint64_
     output_.safe_state = false;
   }
   output_.faults = output_.control.faults | output_.allocation.faults;
+  if (computed_torque) {
+    adaptation_hold_ = false;  // nothing adapts
+    output_.adaptation_held = false;
+    return output_;
+  }
 
   // Anti-windup (NnParams::adaptation_hold_shortfall): hold the weights next tick if the thrusters fell
   // short.

@@ -1,7 +1,9 @@
 // ControlCore.hpp — the whole control core as one pure step over explicit structs (docs/architecture.md §5):
-//   measurement (decoded from the bus) → reference → NN controller → thruster allocation → commands.
-// Shared unchanged by the firmware binary, the simulators and the tests. No heap after init, no exceptions,
-// no OS headers; every loop inside is bounded by a compile-time size.
+//   measurement (decoded from the bus) → reference → law → thruster allocation → safe state → commands.
+// The law is chosen by NnControllerParams::mode: the NN controller, its PD baseline (NnController) or
+// computed torque (ComputedTorqueLaw, with a vehicle model the simulator passes to init). This is the one
+// pipeline every law runs through. Shared unchanged by the firmware binary, the simulators and the tests.
+// No heap after init, no exceptions, no OS headers; every loop inside is bounded by a compile-time size.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +13,8 @@
 #include "core/Types.hpp"
 #include "core/allocation/ControlAllocator.hpp"
 #include "core/allocation/ThrusterParams.hpp"
+#include "core/ct/ComputedTorqueLaw.hpp"
+#include "core/ct/CtModel.hpp"
 #include "core/nn/NnController.hpp"
 #include "core/nn/NnParams.hpp"
 #include "core/reference/ReferenceGenerator.hpp"
@@ -33,18 +37,22 @@ struct CoreOutput {
   AllocationResult allocation{};      //!< thrust [N], command [-1, 1], achieved wrench
   std::uint32_t faults = kFaultNone;  //!< union of controller and allocator FaultFlags
   bool safe_state = false;            //!< true: commands forced to zero this tick (fault)
-  bool adaptation_held = false;       //!< true: the NN did not adapt this tick (anti-windup hold)
+  bool adaptation_held = false;       //!< true: the NN did not adapt this tick (anti-windup hold; NN/PD)
 };
 
 class ControlCore {
  public:
-  /// Configure every stage. Returns false if the thruster layout is unusable (rank < 6). Call once, before
-  /// the loop; the only place that may take time. Allocates nothing.
-  [[nodiscard]] bool init(const CoreParams& params, const Vector6& initial_eta);
+  /// Configure every stage. Returns false if the thruster layout is unusable (rank < 6) or the mode is
+  /// kComputedTorque without a model. ct_model: the vehicle model of the computed-torque law (must outlive
+  /// the core; ignored by the NN and PD laws; the firmware passes none). Call before the loop; the only place
+  /// that may take time. Allocates nothing.
+  [[nodiscard]] bool init(const CoreParams& params, const Vector6& initial_eta,
+                          const CtModel* ct_model = nullptr);
 
-  /// One control period. O(1): a fixed number of flops (see NnController.hpp and ControlAllocator.hpp).
-  /// Faults that make τ untrustworthy (non-finite input or output) force all commands to exactly zero at
-  /// once — bypassing the rate limit, which exists to protect the thrusters, not to delay a stop.
+  /// One control period. O(1): a fixed number of flops (see NnController.hpp, ComputedTorqueLaw.hpp and
+  /// ControlAllocator.hpp). Faults that make τ untrustworthy (non-finite input or output, any law) force all
+  /// commands to exactly zero at once and clear the allocator's rate memory — bypassing the rate limit,
+  /// which exists to protect the thrusters, not to delay a stop.
   [[nodiscard]] const CoreOutput& step(const Measurement& measurement, std::uint64_t tick);
 
   /// Run-time thruster failure / recovery: the allocator rebuilds its pseudo-inverse without allocating.
@@ -55,6 +63,7 @@ class ControlCore {
   void holdAt(const Vector6& eta) { reference_.holdAt(eta); }
 
   [[nodiscard]] const NnController& controller() const { return controller_; }
+  [[nodiscard]] const ComputedTorqueLaw& computedTorque() const { return ct_; }
   [[nodiscard]] const ControlAllocator& allocator() const { return allocator_; }
   [[nodiscard]] const ReferenceGenerator& reference() const { return reference_; }
   [[nodiscard]] const CoreParams& params() const { return params_; }
@@ -64,6 +73,7 @@ class ControlCore {
   CoreParams params_{};
   ReferenceGenerator reference_{};
   NnController controller_{};
+  ComputedTorqueLaw ct_{};
   ControlAllocator allocator_{};
   CoreOutput output_{};
   bool adaptation_hold_ = false;  //!< the previous tick's allocation fell short: hold the weights this tick

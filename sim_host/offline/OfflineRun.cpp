@@ -9,7 +9,7 @@
 #include "app/ControllerNode.hpp"
 #include "hal/inproc/InProcessBus.hpp"
 #include "hal/inproc/InProcessPort.hpp"
-#include "sim_host/offline/CtControlLaw.hpp"
+#include "sim_host/offline/ComputedTorque.hpp"
 #include "sim_host/offline/PlantCsv.hpp"
 #include "sim_host/offline/SimNode.hpp"
 #include "telemetry/TelemetryCsv.hpp"
@@ -53,25 +53,16 @@ OfflineRunResult runOffline(const Scenario& scenario, ControllerKind kind, const
   SimNode sim(scenario, *plant, sim_port);
 
   // The law starts at the firmware's rest pose, as in auv_fw; the node resets it at the measured pose
-  // when it arms.
+  // when it arms. Every controller is the control core; computed torque gets the exact plant as its model.
   core::CoreParams params = scenario.core;
-  std::unique_ptr<app::ControlLaw> law;
-  if (kind == ControllerKind::kCt) {
-    auto ct = std::make_unique<CtControlLaw>(*plant, sim.current());
-    if (!ct->init(params, scenario.firmware.initial_eta)) {
-      result.error = "thruster layout rejected by the allocator";
-      return result;
-    }
-    law = std::move(ct);
-  } else {
-    params.controller.mode =
-        kind == ControllerKind::kNn ? core::ControllerMode::kNn : core::ControllerMode::kPd;
-    auto core_law = std::make_unique<app::CoreControlLaw>();
-    if (!core_law->init(params, scenario.firmware.initial_eta)) {
-      result.error = "thruster layout rejected by the allocator";
-      return result;
-    }
-    law = std::move(core_law);
+  params.controller.mode = kind == ControllerKind::kNn   ? core::ControllerMode::kNn
+                           : kind == ControllerKind::kPd ? core::ControllerMode::kPd
+                                                         : core::ControllerMode::kComputedTorque;
+  const PlantCtModel ct_model(*plant, sim.current());
+  const auto law = std::make_unique<app::CoreControlLaw>();
+  if (!law->init(params, scenario.firmware.initial_eta, &ct_model)) {
+    result.error = "thruster layout rejected by the allocator";
+    return result;
   }
   app::ControllerNode node(fw_port, *law, scenario.firmware.nodeConfig(config::LoopTiming::kLockStep));
 

@@ -32,6 +32,9 @@ using NnWMatrix = Eigen::Matrix<Scalar, kNnHidden + 1, kDof>;       //!< Ŵ 61×
 enum class ControllerMode : std::uint8_t {
   kNn,  //!< PD + NN feed-forward + robustifying term, weights adapted online
   kPd,  //!< NN off: τ_η = Kv r only (same Kv, Λ) — the baseline
+  /// Computed torque with a vehicle model (ComputedTorqueLaw, same Λ): the simulator's perfect-knowledge
+  /// baseline. Needs a CtModel passed to ControlCore::init; the firmware has none and never selects it.
+  kComputedTorque,
 };
 
 /// Default input scaling (ours, not the paper's). The paper feeds raw x; we scale every element so each
