@@ -3,7 +3,10 @@
 #   make test   — the whole CTest suite on the host (unit, closed loop, HIL over vcan), the aarch64 suite under
 #                 qemu-user, the Cortex-M7 image under qemu-system-arm, and the Debian package checks (CI runs
 #                 this; docs/vehicle-computer.md)
-#   make check-all — make test, plus the armhf build and suite under qemu-arm and the cross suites in full
+#   make lint   — the style CI enforces (part of make test): clang-format 14 over every tracked C/C++ file and
+#                 clang-tidy 14 (.clang-tidy, every warning an error) over firmware/, hal/ and sim_host/
+#   make check-all — make test, plus the armhf build and suite under qemu-arm, the cross suites in full and
+#                 clang-tidy over tests/ (lint-tests)
 #   make demo   — the paper's experiment offline and over CAN (auv_sim + auv_fw on vcan), metrics table, plots
 #   make bench  — Google Benchmark programs and the loop-jitter benchmark next to cyclictest (not part of make test)
 PRESET ?= release
@@ -14,6 +17,7 @@ BUILD_DIR := build/$(PRESET)
 DEB_PACKAGES := cmake ninja-build g++ make pkg-config \
   libeigen3-dev libtomlplusplus-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev \
   python3 python3-matplotlib python3-numpy \
+  git clang-format-14 clang-tidy-14 \
   can-utils iproute2 kmod user-mode-linux rt-tests
 # ... and what the vehicle-computer part of `make test` and `make deb` needs on top (about 2.5 GB installed,
 # most of it newlib's libstdc++ for the M7): cross compilers, the emulators, GoogleTest's sources for the
@@ -22,8 +26,8 @@ CROSS_PACKAGES := g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user google
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm \
   dpkg-dev file lintian adduser systemd
 
-.PHONY: deps deps-cross configure build test test-host test-aarch64 test-armhf test-m7 build-aarch64 build-armhf \
-  build-m7 check-all demo bench clean deb deb-check
+.PHONY: deps deps-cross configure build lint lint-format lint-tidy lint-tests test test-host test-aarch64 \
+  test-armhf test-m7 build-aarch64 build-armhf build-m7 check-all demo bench clean deb deb-check
 
 # $(call install-missing,<packages>): apt-get install those not installed yet.
 define install-missing
@@ -49,8 +53,28 @@ configure: deps
 build: configure
 	cmake --build --preset $(PRESET) -j $(JOBS)
 
+# Style (make lint, the first step of make test): lint-format fails on any clang-format difference in a
+# tracked C/C++ file; lint-tidy runs clang-tidy on the project's own translation units from the release
+# build's compile database (configure writes it; nothing needs building) and fails on any warning. tests/
+# (gtest-heavy, about as long again) is in lint-tests, run by make check-all. TIDY_JOBS=2: this 2-core machine.
+CLANG_FORMAT ?= clang-format-14
+RUN_CLANG_TIDY ?= run-clang-tidy-14
+TIDY_JOBS ?= 2
+tidy = $(RUN_CLANG_TIDY) -clang-tidy-binary clang-tidy-14 -p $(BUILD_DIR) -j $(TIDY_JOBS) -quiet '^$(CURDIR)/($(1))/'
+
+lint: lint-format lint-tidy
+
+lint-format: deps
+	git ls-files -z '*.cpp' '*.hpp' '*.h' | xargs -0 $(CLANG_FORMAT) --dry-run -Werror
+
+lint-tidy: configure
+	$(call tidy,firmware|hal|sim_host)
+
+lint-tests: configure
+	$(call tidy,tests)
+
 # test-host builds the aarch64 preset first: hil.aarch64 (AUV_HIL_AARCH64=ON) runs that build's auv_fw.
-test: test-host test-aarch64 test-m7 deb-check
+test: lint test-host test-aarch64 test-m7 deb-check
 
 test-host: build build-aarch64
 	ctest --preset $(PRESET) -j $(JOBS)
@@ -66,7 +90,7 @@ test-aarch64 test-armhf test-m7: test-%: build-%
 # takes about 20 min on this 2-core machine (the slowest of the four), and the cross suites in full (the five
 # long closed-loop runs under qemu-user, several minutes each; make test covers their scenarios bit for bit
 # through CrossIdentity).
-check-all: test build-armhf
+check-all: test build-armhf lint-tests
 	ctest --preset armhf -j $(JOBS)
 	ctest --preset aarch64-all -j $(JOBS)
 	ctest --preset armhf-all -j $(JOBS)

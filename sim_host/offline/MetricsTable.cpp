@@ -36,29 +36,36 @@ std::string metricsMarkdown(const Scenario& sc, const std::vector<NamedRun>& run
   s += "Simulated " + fmt("f0", sc.duration_s) + " s at 1 kHz; metrics after the first " +
        fmt("f0", sc.transient_s) + " s (transient).\n\n";
   s += "| metric |";
-  for (const NamedRun& r : runs)
+  for (const NamedRun& r : runs) {
     s += std::string(" ") + controllerName(r.kind) + " |";
+  }
   const NamedRun* nn = nullptr;
   const NamedRun* pd = nullptr;
   for (const NamedRun& r : runs) {
-    if (r.kind == ControllerKind::kNn)
+    if (r.kind == ControllerKind::kNn) {
       nn = &r;
-    if (r.kind == ControllerKind::kPd)
+    }
+    if (r.kind == ControllerKind::kPd) {
       pd = &r;
+    }
   }
   const bool ratio = nn != nullptr && pd != nullptr;
-  if (ratio)
+  if (ratio) {
     s += " nn/pd |";
+  }
   s += "\n|---|";
-  for (std::size_t i = 0; i < runs.size(); ++i)
+  for (std::size_t i = 0; i < runs.size(); ++i) {
     s += "---|";
-  if (ratio)
+  }
+  if (ratio) {
     s += "---|";
+  }
   s += "\n";
   const auto row = [&](const std::string& name, auto get, const char* f, bool with_ratio) {
     s += "| " + name + " |";
-    for (const NamedRun& r : runs)
+    for (const NamedRun& r : runs) {
       s += " " + fmt(f, get(r.result.metrics)) + " |";
+    }
     if (ratio) {
       const double d = get(pd->result.metrics);
       s += with_ratio && d > 0.0 ? " " + fmt("f3", get(nn->result.metrics) / d) + " |" : " |";
@@ -92,15 +99,18 @@ std::string metricsMarkdown(const Scenario& sc, const std::vector<NamedRun>& run
       "fault (safe-state) ticks", [](const RunMetrics& m) { return static_cast<double>(m.fault_ticks); },
       "f0", false);
   s += "| real-time factor |";
-  for (const NamedRun& r : runs)
+  for (const NamedRun& r : runs) {
     s += " " + fmt("x0", r.result.realtime_factor) + " |";
-  if (ratio)
+  }
+  if (ratio) {
     s += " |";
+  }
   s += "\n\n";
   s += "RMS of the error over the first and second half of the window (drift check), per DOF:\n\n";
   s += "| controller | half |";
-  for (const char* d : kDof)
+  for (const char* d : kDof) {
     s += std::string(" ") + d + " |";
+  }
   s += "\n|---|---|---|---|---|---|---|---|\n";
   for (const NamedRun& r : runs) {
     for (int h = 0; h < 2; ++h) {

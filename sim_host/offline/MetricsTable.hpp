@@ -10,7 +10,7 @@
 namespace auv::sim {
 
 struct NamedRun {
-  ControllerKind kind;
+  ControllerKind kind{ControllerKind::kNn};
   OfflineRunResult result;
 };
 

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -15,7 +16,9 @@
 #include "sim_host/offline/OfflineRun.hpp"
 #include "sim_host/offline/Scenario.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   CLI::App app{"auv_offline: closed-loop simulation of the NN controller, core and plant in one process"};
   std::string scenario_path;
   std::string out_dir = "out";
@@ -84,4 +87,16 @@ int main(int argc, char** argv) {
   std::ofstream(out_dir + "/metrics.md") << md;
   std::cout << md;
   return 0;
+}
+
+}  // namespace
+
+// A failure outside the runs' own reporting (an unwritable output folder, no memory) is a run failure too.
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "auv_offline: " << e.what() << "\n";
+    return 2;
+  }
 }
