@@ -7,7 +7,8 @@
 #include <cerrno>
 #include <cstdarg>
 #include <cstdio>
-#include <cstring>
+#include <string>
+#include <system_error>
 
 namespace auv::hal::linux_backend {
 namespace {
@@ -25,6 +26,11 @@ void succeed(RealtimeStepResult& result) {
   result.ok = true;
   result.sys_errno = 0;
   result.message.fill('\0');
+}
+
+/// strerror's text without strerror's shared buffer: the loop thread may already run when this reports.
+std::string errorText(int err) {
+  return std::generic_category().message(err);
 }
 
 /// Builds the attributes for one creation attempt. Returns 0 or the failing pthread error number.
@@ -72,7 +78,7 @@ RealtimeStepResult RealtimeSetup::lockMemory() {
     return result;
   }
   const int err = errno;
-  fail(result, err, "mlockall failed (%s): memory may page-fault in the loop; %s", std::strerror(err),
+  fail(result, err, "mlockall failed (%s): memory may page-fault in the loop; %s", errorText(err).c_str(),
        err == ENOMEM ? "raise RLIMIT_MEMLOCK (systemd LimitMEMLOCK=infinity)"
                      : "grant CAP_IPC_LOCK or raise RLIMIT_MEMLOCK");
   return result;
@@ -131,14 +137,14 @@ RealtimeThreadStart RealtimeSetup::startThread(const RealtimeThreadOptions& opti
       fail(start.scheduling, rc,
            "SCHED_FIFO priority %d not permitted (%s): loop runs at normal priority; grant CAP_SYS_NICE or "
            "raise RLIMIT_RTPRIO (systemd LimitRTPRIO=)",
-           options.fifo_priority, std::strerror(rc));
+           options.fifo_priority, errorText(rc).c_str());
       use_fifo = false;
     } else if (use_cpu) {
       fail(start.affinity, rc, "pinning to CPU %d refused (%s): loop thread not pinned", options.cpu,
-           std::strerror(rc));
+           errorText(rc).c_str());
       use_cpu = false;
     } else {
-      fail(start.creation, rc, "pthread_create failed: %s", std::strerror(rc));
+      fail(start.creation, rc, "pthread_create failed: %s", errorText(rc).c_str());
       return start;
     }
   }
@@ -152,7 +158,7 @@ RealtimeStepResult RealtimeSetup::joinThread(pthread_t thread, void** result) {
   if (rc == 0) {
     succeed(step);
   } else {
-    fail(step, rc, "pthread_join failed: %s", std::strerror(rc));
+    fail(step, rc, "pthread_join failed: %s", errorText(rc).c_str());
   }
   return step;
 }
