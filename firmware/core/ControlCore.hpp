@@ -3,7 +3,9 @@
 // The law is chosen by NnControllerParams::mode: the NN controller, its PD baseline (NnController) or
 // computed torque (ComputedTorqueLaw, with a vehicle model the simulator passes to init). This is the one
 // pipeline every law runs through. Shared unchanged by the firmware binary, the simulators and the tests.
-// No heap after init, no exceptions, no OS headers; every loop inside is bounded by a compile-time size.
+// No heap after init, no exceptions, no OS headers; every loop inside is bounded by a compile-time size,
+// except the sweep count of the fixed 8×8 Jacobi SVD, which is bounded by convergence
+// (WeightedPseudoInverse.hpp).
 #pragma once
 
 #include <cstdint>

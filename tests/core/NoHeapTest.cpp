@@ -1,6 +1,7 @@
 // NoHeapTest.cpp — "no heap after init" (docs/architecture.md §5), proven: every global allocation path
 // (operator new in all forms, and malloc/calloc/realloc outside sanitizer builds) is counted while 10,000
-// control-core steps run with Eigen's own EIGEN_RUNTIME_NO_MALLOC switch set to "forbidden". The test
+// control-core steps (NN law; computed-torque law with a test model) run with Eigen's own
+// EIGEN_RUNTIME_NO_MALLOC switch set to "forbidden". The test
 // first proves the counter itself sees an allocation, so it cannot pass vacuously.
 #include <gtest/gtest.h>
 
@@ -139,6 +140,19 @@ TEST(NoHeapTest, CounterSeesAnAllocation) {
   EXPECT_EQ(seen, kMallocCounted ? 2 : 1);
 }
 
+/// A model for the computed-torque law: constant M [kg, kg m²], linear damping 20 N s/m.
+class DampedModel final : public CtModel {
+ public:
+  DampedModel() : m_(Matrix6::Identity() * 50.0) {}
+  [[nodiscard]] const Matrix6& massMatrix() const override { return m_; }
+  [[nodiscard]] Vector6 unforcedAcceleration(const Vector6& /*eta*/, const Vector6& nu) const override {
+    return -0.4 * nu;  // −D ν / m [m/s², rad/s²]
+  }
+
+ private:
+  Matrix6 m_;
+};
+
 TEST(NoHeapTest, TenThousandCoreStepsAllocateNothing) {
   CoreParams params{};
   params.reference.mode = ReferenceMode::kSquareWave;
@@ -177,6 +191,32 @@ TEST(NoHeapTest, TenThousandCoreStepsAllocateNothing) {
   EXPECT_EQ(g_allocations.load(), 0);
   EXPECT_TRUE(std::isfinite(checksum));
   EXPECT_EQ(fault_ticks, 1U);  // the NaN tick, and only it, forced the safe state
+}
+
+// The same with the computed-torque law (two 6×6 LU solves per step).
+TEST(NoHeapTest, ComputedTorqueCoreStepsAllocateNothing) {
+  CoreParams params{};
+  params.controller.mode = ControllerMode::kComputedTorque;
+  params.reference.mode = ReferenceMode::kSquareWave;
+  params.reference.square.amplitude << 1.0, 0.5, 0.3, 0.05, 0.05, 0.2;
+  params.reference.square.period_s << 8.0, 10.0, 6.0, 5.0, 7.0, 9.0;
+  params.thrusters = test::eightThrusterLayout(40.0, 32.0, 2000.0);
+  const DampedModel model;
+  ControlCore core;
+  ASSERT_TRUE(core.init(params, Vector6::Zero(), &model));
+  Measurement m;
+  Scalar checksum = 0.0;
+  {
+    const CountingWindow window;
+    for (std::uint64_t tick = 0; tick < 10000U; ++tick) {
+      const Scalar t = static_cast<Scalar>(tick) * 1e-3;
+      m.eta << 0.2 * std::sin(t), 0.1 * std::cos(t), 0.05 * t, 0.01, -0.02, 3.1 * std::sin(0.5 * t);
+      m.nu << 0.1, 0.0, 0.01, 0.0, 0.001, 0.05;
+      checksum += core.step(m, tick).allocation.command.sum();
+    }
+  }
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_TRUE(std::isfinite(checksum));
 }
 
 }  // namespace
