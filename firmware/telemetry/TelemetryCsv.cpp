@@ -22,18 +22,24 @@ TelemetryCsv::TelemetryCsv(const std::string& path, int thruster_count, double d
     return;
   }
   std::string h = "tick,t_s,state,readiness,status_flags";
-  for (const char* d : kDof)
+  for (const char* d : kDof) {
     h += std::string(",eta_m_") + d;
-  for (const char* d : kNu)
+  }
+  for (const char* d : kNu) {
     h += std::string(",nu_m_") + d;
-  for (const char* d : kDof)
+  }
+  for (const char* d : kDof) {
     h += std::string(",eta_d_") + d;
-  for (int i = 0; i < 6; ++i)
+  }
+  for (int i = 0; i < 6; ++i) {
     h += ",tau_" + std::to_string(i);
-  for (int i = 0; i < 6; ++i)
+  }
+  for (int i = 0; i < 6; ++i) {
     h += ",tau_ach_" + std::to_string(i);
-  for (int i = 0; i < n_; ++i)
+  }
+  for (int i = 0; i < n_; ++i) {
     h += ",cmd_" + std::to_string(i);
+  }
   h += ",w_norm,v_norm,saturated\n";
   write_error_ = std::fputs(h.c_str(), file_) < 0;
 }
@@ -60,18 +66,24 @@ void TelemetryCsv::write(const TelemetryRecord& r) {
   line_.put(static_cast<std::uint64_t>(r.state));
   line_.put(static_cast<std::uint64_t>(r.readiness));
   line_.put(static_cast<std::uint64_t>(r.status_flags));
-  for (double v : r.eta_m)
+  for (double v : r.eta_m) {
     line_.put(v);
-  for (double v : r.nu_m)
+  }
+  for (double v : r.nu_m) {
     line_.put(v);
-  for (double v : r.eta_d)
+  }
+  for (double v : r.eta_d) {
     line_.put(v);
-  for (double v : r.tau)
+  }
+  for (double v : r.tau) {
     line_.put(v);
-  for (double v : r.tau_ach)
+  }
+  for (double v : r.tau_ach) {
     line_.put(v);
-  for (int i = 0; i < n_; ++i)
+  }
+  for (int i = 0; i < n_; ++i) {
     line_.put(r.cmd[static_cast<std::size_t>(i)]);
+  }
   line_.put(r.w_norm);
   line_.put(r.v_norm);
   line_.put(static_cast<std::uint64_t>(r.saturated));
