@@ -18,7 +18,7 @@ template <typename State, typename Derivative>
   const State k3 = f(t + 0.5 * h, x3);
   const State x4 = x + h * k3;
   const State k4 = f(t + h, x4);
-  const State next = x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  State next = x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
   return next;
 }
 
