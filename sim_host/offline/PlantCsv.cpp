@@ -25,14 +25,18 @@ PlantCsv::PlantCsv(const std::string& path, int thruster_count, double dt_s, std
     return;
   }
   std::string h = "tick,t_s";
-  for (const char* d : kDof)
+  for (const char* d : kDof) {
     h += std::string(",eta_") + d;
-  for (const char* d : kNu)
+  }
+  for (const char* d : kNu) {
     h += std::string(",nu_") + d;
-  for (int i = 0; i < n_; ++i)
+  }
+  for (int i = 0; i < n_; ++i) {
     h += ",thrust_" + std::to_string(i);
-  for (int i = 0; i < n_; ++i)
+  }
+  for (int i = 0; i < n_; ++i) {
     h += ",cmd_" + std::to_string(i);
+  }
   h += '\n';
   if (std::fputs(h.c_str(), file_) < 0) {
     failed_ = true;
@@ -51,14 +55,18 @@ void PlantCsv::add(std::uint64_t tick, const core::Vector6& eta, const core::Vec
   line_.clear();
   line_.put(tick);
   line_.put(static_cast<double>(tick + 1U) * dt_s_);
-  for (int i = 0; i < 6; ++i)
+  for (int i = 0; i < 6; ++i) {
     line_.put(eta[i]);
-  for (int i = 0; i < 6; ++i)
+  }
+  for (int i = 0; i < 6; ++i) {
     line_.put(nu[i]);
-  for (int i = 0; i < n_; ++i)
+  }
+  for (int i = 0; i < n_; ++i) {
     line_.put(thrust_n[i]);
-  for (int i = 0; i < n_; ++i)
+  }
+  for (int i = 0; i < n_; ++i) {
     line_.put(command[i]);
+  }
   if (!line_.writeTo(file_)) {
     failed_ = true;
   }
