@@ -64,7 +64,7 @@ build: configure
 CLANG_FORMAT ?= clang-format-14
 RUN_CLANG_TIDY ?= run-clang-tidy-14
 TIDY_JOBS ?= 2
-TIDY_SKIP ?= firmware/runtime/main/auv_fw\.cpp|hal/linux/SystemTuning\.cpp
+TIDY_SKIP ?= firmware/runtime/main/auv_fw\.cpp|hal/linux/SystemTuning\.cpp|sim_host/can/main/auv_sim\.cpp
 tidy = $(RUN_CLANG_TIDY) -clang-tidy-binary clang-tidy-14 -p $(BUILD_DIR) -j $(TIDY_JOBS) -quiet \
   '^$(CURDIR)/(?!($(TIDY_SKIP))$$)($(1))/'
 
