@@ -37,22 +37,30 @@ RunRecorder::~RunRecorder() {
 
 void RunRecorder::writeHeader() {
   std::string h = "tick,t_s";
-  for (const char* d : kDof)
+  for (const char* d : kDof) {
     h += std::string(",eta_d_") + d;
-  for (const char* d : kDof)
+  }
+  for (const char* d : kDof) {
     h += std::string(",eta_") + d;
-  for (const char* d : kNu)
+  }
+  for (const char* d : kNu) {
     h += std::string(",nu_") + d;
-  for (const char* d : kDof)
+  }
+  for (const char* d : kDof) {
     h += std::string(",e_") + d;
-  for (int i = 0; i < 6; ++i)
+  }
+  for (int i = 0; i < 6; ++i) {
     h += ",tau_" + std::to_string(i);
-  for (int i = 0; i < 6; ++i)
+  }
+  for (int i = 0; i < 6; ++i) {
     h += ",tau_ach_" + std::to_string(i);
-  for (int i = 0; i < n_; ++i)
+  }
+  for (int i = 0; i < n_; ++i) {
     h += ",thrust_" + std::to_string(i);
-  for (int i = 0; i < n_; ++i)
+  }
+  for (int i = 0; i < n_; ++i) {
     h += ",cmd_" + std::to_string(i);
+  }
   h += ",w_norm,v_norm,saturated,faults\n";
   static_cast<void>(std::fputs(h.c_str(), file_));
 }
@@ -63,22 +71,30 @@ void RunRecorder::writeRow(std::uint64_t tick, const core::CoreOutput& ctrl, con
   line_.clear();
   line_.put(tick);
   line_.put(static_cast<double>(tick) * dt_s_);
-  for (int i = 0; i < 6; ++i)
+  for (int i = 0; i < 6; ++i) {
     line_.put(ctrl.reference.eta_d[i]);
-  for (int i = 0; i < 6; ++i)
+  }
+  for (int i = 0; i < 6; ++i) {
     line_.put(eta[i]);
-  for (int i = 0; i < 6; ++i)
+  }
+  for (int i = 0; i < 6; ++i) {
     line_.put(nu[i]);
-  for (int i = 0; i < 6; ++i)
+  }
+  for (int i = 0; i < 6; ++i) {
     line_.put(err[i]);
-  for (int i = 0; i < 6; ++i)
+  }
+  for (int i = 0; i < 6; ++i) {
     line_.put(ctrl.control.tau_body[i]);
-  for (int i = 0; i < 6; ++i)
+  }
+  for (int i = 0; i < 6; ++i) {
     line_.put(ctrl.allocation.achieved[i]);
-  for (int i = 0; i < n_; ++i)
+  }
+  for (int i = 0; i < n_; ++i) {
     line_.put(thrust_n[i]);
-  for (int i = 0; i < n_; ++i)
+  }
+  for (int i = 0; i < n_; ++i) {
     line_.put(ctrl.allocation.command[i]);
+  }
   line_.put(ctrl.control.w_norm);
   line_.put(ctrl.control.v_norm);
   line_.put(static_cast<std::uint64_t>(ctrl.allocation.saturated ? 1U : 0U));
