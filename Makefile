@@ -56,7 +56,7 @@ build: configure
 # Style (make lint, the first step of make test): lint-format fails on any clang-format difference in a
 # tracked C/C++ file; lint-tidy runs clang-tidy on the project's own translation units from the release
 # build's compile database (configure writes it; nothing needs building) and fails on any warning. Measured
-# on this 2-core machine: about 27 s of CPU per translation unit (most of it clang-analyzer), about 16 min
+# on this 2-core machine: about 25 s of CPU per translation unit (Eigen-heavy headers), so about 15 min
 # for the 72 of firmware/, hal/ and sim_host/ with TIDY_JOBS=2; the 74 of tests/ would take CI past that
 # again, so they are in lint-tests, run by make check-all.
 # TIDY_SKIP: files (regex, from the repository root) left out for now because their warnings wait for
