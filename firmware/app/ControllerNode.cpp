@@ -9,26 +9,11 @@
 
 namespace auv::app {
 
-namespace {
-
-protocol::RxCounters sum(const protocol::RxCounters& a, const protocol::RxCounters& b,
-                         const protocol::RxCounters& c) {
-  protocol::RxCounters s;
-  s.accepted = a.accepted + b.accepted + c.accepted;
-  s.bad_length = a.bad_length + b.bad_length + c.bad_length;
-  s.bad_crc = a.bad_crc + b.bad_crc + c.bad_crc;
-  s.counter_jump = a.counter_jump + b.counter_jump + c.counter_jump;
-  s.stale = a.stale + b.stale + c.stale;
-  s.out_of_range = a.out_of_range + b.out_of_range + c.out_of_range;
-  s.unknown_id = a.unknown_id + b.unknown_id + c.unknown_id;
-  return s;
-}
-
-}  // namespace
-
-ControllerNode::ControllerNode(hal::CanPort& port, ControlLaw& law, const ControllerNodeConfig& config)
+ControllerNode::ControllerNode(hal::CanPort& port, ControlLaw& law, ActuatorOutput& output,
+                               const ControllerNodeConfig& config)
     : port_(&port),
       law_(&law),
+      output_(&output),
       config_(config),
       supervisor_(config.supervisor),
       nav_rx_(config.supervisor.nav_timeout_ns),
@@ -39,57 +24,47 @@ ControllerNode::ControllerNode(hal::CanPort& port, ControlLaw& law, const Contro
   if (config_.status_every == 0U) {
     config_.status_every = 1U;
   }
+  // The routing table: one line per received frame (its filter is derived from it).
+  static_cast<void>(rx_.attach<&ControllerNode::onNav>(nav_rx_, *this));
+  static_cast<void>(rx_.attach<&ControllerNode::onOperator>(op_rx_, *this));
+  static_cast<void>(rx_.attach<&ControllerNode::onEscFeedback>(esc_rx_, *this));
 }
+
+ControllerNode::ControllerNode(hal::CanPort& port, ControlLaw& law, const ControllerNodeConfig& config)
+    : ControllerNode(port, law, default_output_, config) {}
 
 void ControllerNode::drain(std::uint64_t now_ns) {
   nav_new_ = false;
   nav_invalid_ = false;
   op_new_ = false;
-  hal::CanFrame frame{};
-  int read = 0;
-  for (; read < kMaxFramesPerTick; ++read) {
-    if (port_->receive(frame) != hal::IoResult::kOk) {
-      break;
-    }
-    if (frame.extended) {
-      ++stats_.rx_unknown_id;
-      continue;
-    }
-    switch (frame.id) {
-      case protocol::NavStateCodec::kId: {
-        const protocol::RxResult r = nav_rx_.onFrame(frame, now_ns);
-        nav_new_ = nav_new_ || r == protocol::RxResult::kAccepted;
-        nav_invalid_ = nav_invalid_ || r == protocol::RxResult::kOutOfRange;
-        break;
-      }
-      case protocol::EStopArmCodec::kId: {
-        protocol::EStopArmMsg op{};
-        if (op_rx_.onFrame(frame, now_ns) == protocol::RxResult::kAccepted &&
-            op_rx_.latest(now_ns, op) == protocol::Freshness::kFresh) {
-          // Two commands in one iteration: the later one wins, except that an EStop is never overwritten.
-          if (!(op_new_ && op_command_ == protocol::OperatorCommand::kEStop)) {
-            op_command_ = op.command;
-          }
-          op_new_ = true;
-        }
-        break;
-      }
-      case protocol::EscFeedbackCodec::kId:
-        if (esc_rx_.onFrame(frame, now_ns) == protocol::RxResult::kAccepted &&
-            esc_rx_.latest(now_ns, esc_) == protocol::Freshness::kFresh && esc_.fault_mask != faulted_mask_) {
-          // A valid report changed the set of faulted thrusters: the allocation drops or regains them now.
-          faulted_mask_ = esc_.fault_mask;
-          law_->setFaultedThrusters(faulted_mask_);
-          ++stats_.esc_fault_changes;
-        }
-        break;
-      default:
-        ++stats_.rx_unknown_id;
-        break;
-    }
-  }
-  if (read == kMaxFramesPerTick) {
+  if (rx_.drain(*port_, now_ns, kMaxFramesPerTick) == kMaxFramesPerTick) {
     ++stats_.rx_drain_limit;
+  }
+}
+
+void ControllerNode::onNav(protocol::RxResult r, std::uint64_t /*now_ns*/) {
+  nav_new_ = nav_new_ || r == protocol::RxResult::kAccepted;
+  nav_invalid_ = nav_invalid_ || r == protocol::RxResult::kOutOfRange;
+}
+
+void ControllerNode::onOperator(protocol::RxResult r, std::uint64_t now_ns) {
+  protocol::EStopArmMsg op{};
+  if (r == protocol::RxResult::kAccepted && op_rx_.latest(now_ns, op) == protocol::Freshness::kFresh) {
+    // Two commands in one iteration: the later one wins, except that an EStop is never overwritten.
+    if (!(op_new_ && op_command_ == protocol::OperatorCommand::kEStop)) {
+      op_command_ = op.command;
+    }
+    op_new_ = true;
+  }
+}
+
+void ControllerNode::onEscFeedback(protocol::RxResult r, std::uint64_t now_ns) {
+  if (r == protocol::RxResult::kAccepted && esc_rx_.latest(now_ns, esc_) == protocol::Freshness::kFresh &&
+      esc_.fault_mask != faulted_mask_) {
+    // A valid report changed the set of faulted thrusters: the allocation drops or regains them now.
+    faulted_mask_ = esc_.fault_mask;
+    law_->setFaultedThrusters(faulted_mask_);
+    ++stats_.esc_fault_changes;
   }
 }
 
@@ -200,16 +175,7 @@ const NodeTelemetry& ControllerNode::tick(std::uint64_t now_ns, const LoopTiming
 
 void ControllerNode::sendCommand(const core::ThrusterVector& command, std::uint32_t nav_tick,
                                  protocol::ThrusterReadiness readiness) {
-  protocol::ThrusterCmdMsg msg;
-  msg.command = command;
-  msg.nav_tick = nav_tick;
-  msg.readiness = readiness;
-  hal::CanFrame frame{};
-  if (protocol::ThrusterCmdCodec::encode(msg, cmd_counter_.next(), frame) ==
-      protocol::EncodeStatus::kNonFinite) {
-    return;  // cannot happen (commands are gated finite); nothing is sent rather than garbage
-  }
-  static_cast<void>(hal::sendCounted(*port_, frame, stats_.tx));
+  output_->write(ActuatorCommand{&command, nav_tick, readiness}, *port_, stats_.tx);
 }
 
 void ControllerNode::sendStatus(const LoopTiming& timing) {
@@ -220,9 +186,7 @@ void ControllerNode::sendStatus(const LoopTiming& timing) {
   msg.overrun_count = timing.overruns;
   msg.worst_step_us = timing.worst_step_us;
   msg.tick = static_cast<std::uint32_t>(stats_.iterations);
-  protocol::RxCounters all = sum(nav_rx_.counters(), op_rx_.counters(), esc_rx_.counters());
-  all.unknown_id += stats_.rx_unknown_id;
-  msg.rx = protocol::summarize(all);
+  msg.rx = protocol::summarize(rx_.total());
   hal::CanFrame frame{};
   if (protocol::ControllerStatusCodec::encode(msg, status_counter_.next(), frame) ==
       protocol::EncodeStatus::kNonFinite) {

@@ -21,8 +21,11 @@
 // were adapting while the fault developed).
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 
+#include "app/ActuatorOutput.hpp"
 #include "app/ControlLaw.hpp"
 #include "app/Supervisor.hpp"
 #include "hal/CanPort.hpp"
@@ -32,6 +35,7 @@
 #include "protocol/EscFeedbackCodec.hpp"
 #include "protocol/NavStateCodec.hpp"
 #include "protocol/RxChannel.hpp"
+#include "protocol/RxDispatcher.hpp"
 #include "protocol/ThrusterCmdCodec.hpp"
 
 namespace auv::app {
@@ -74,15 +78,22 @@ struct ControllerNodeStats {
   std::uint64_t resets = 0U;             //!< law resets (one per arming)
   std::uint32_t status_sent = 0U;        //!< ControllerStatus frames handed to the port
   hal::TxCounters tx{};                  //!< sends that were dropped (queue full) or refused (link down)
-  std::uint32_t rx_unknown_id = 0U;      //!< frames that are none of ours (also in status rx summary)
   std::uint32_t rx_drain_limit = 0U;     //!< iterations that stopped reading at kMaxFramesPerTick
   std::uint32_t esc_fault_changes = 0U;  //!< EscFeedback fault-mask changes handed to the law
 };
 
 class ControllerNode {
  public:
+  /// Receive routes: NavState, EStopArm, EscFeedback (the filter list auv_fw installs).
+  static constexpr std::size_t kRxRoutes = 3U;
+  using Dispatcher = protocol::RxDispatcher<kRxRoutes>;
+
   /// Neither reference may dangle. An invalid supervisor config leaves the node in a permanent fault.
+  /// Commands go out as ThrusterCmd frames (ThrusterCmdOutput).
   ControllerNode(hal::CanPort& port, ControlLaw& law, const ControllerNodeConfig& config);
+  /// As above with another actuator output (another ESC protocol); `output` must outlive the node.
+  ControllerNode(hal::CanPort& port, ControlLaw& law, ActuatorOutput& output,
+                 const ControllerNodeConfig& config);
 
   /// One loop iteration at monotonic time now_ns (see the file comment). O(frames + kMaxThrusters).
   const NodeTelemetry& tick(std::uint64_t now_ns, const LoopTiming& timing);
@@ -97,6 +108,12 @@ class ControllerNode {
   [[nodiscard]] const protocol::RxCounters& navCounters() const { return nav_rx_.counters(); }
   [[nodiscard]] const protocol::RxCounters& operatorCounters() const { return op_rx_.counters(); }
   [[nodiscard]] const protocol::RxCounters& escCounters() const { return esc_rx_.counters(); }
+  /// Every receive counter summed, frames for nobody included (the ControllerStatus receive summary).
+  [[nodiscard]] protocol::RxCounters rxTotal() const { return rx_.total(); }
+  /// Frames that are none of ours (unknown 11-bit IDs, every extended frame).
+  [[nodiscard]] std::uint32_t rxUnknownIds() const { return rx_.unknownIds(); }
+  /// The identifiers this node receives, as exact-match acceptance filters (install them in the kernel).
+  [[nodiscard]] std::array<hal::CanIdFilter, kRxRoutes> rxFilters() const { return rx_.filterArray(); }
   [[nodiscard]] const ControllerNodeStats& stats() const { return stats_; }
   /// The newest EscFeedback (zero until one arrived); its fault mask is acted on (see ControllerNode.cpp).
   [[nodiscard]] const protocol::EscFeedbackMsg& escFeedback() const { return esc_; }
@@ -107,18 +124,23 @@ class ControllerNode {
 
  private:
   void drain(std::uint64_t now_ns);
+  void onNav(protocol::RxResult r, std::uint64_t now_ns);
+  void onOperator(protocol::RxResult r, std::uint64_t now_ns);
+  void onEscFeedback(protocol::RxResult r, std::uint64_t now_ns);
   void sendCommand(const core::ThrusterVector& command, std::uint32_t nav_tick,
                    protocol::ThrusterReadiness r);
   void sendStatus(const LoopTiming& timing);
 
   hal::CanPort* port_;
   ControlLaw* law_;
+  ThrusterCmdOutput default_output_{};
+  ActuatorOutput* output_;
   ControllerNodeConfig config_;
   Supervisor supervisor_;
   protocol::RxChannel<protocol::NavStateCodec> nav_rx_;
   protocol::RxChannel<protocol::EStopArmCodec> op_rx_;
   protocol::RxChannel<protocol::EscFeedbackCodec> esc_rx_;
-  protocol::AliveCounter cmd_counter_{};
+  Dispatcher rx_{};
   protocol::AliveCounter status_counter_{};
   protocol::EscFeedbackMsg esc_{};
   std::uint8_t faulted_mask_ = 0U;

@@ -26,8 +26,8 @@ void prefaultStack() {
 
 }  // namespace
 
-FirmwareLoop::FirmwareLoop(hal::linux_backend::SocketCanPort& port, hal::linux_backend::MonotonicClock& clock,
-                           app::ControllerNode& node, TelemetryRing* ring, const LoopOptions& options)
+FirmwareLoop::FirmwareLoop(hal::CanPort& port, hal::Clock& clock, app::ControllerNode& node,
+                           TelemetryRing* ring, const LoopOptions& options)
     : port_(&port), clock_(&clock), node_(&node), ring_(ring), options_(options) {
   if (options_.period_ns == 0U) {
     options_.period_ns = 1'000'000U;
@@ -39,7 +39,7 @@ FirmwareLoop::FirmwareLoop(hal::linux_backend::SocketCanPort& port, hal::linux_b
 
 void FirmwareLoop::iterate(std::uint64_t now_ns) {
   const app::NodeTelemetry& t = node_->tick(now_ns, timing_);
-  const bool up = port_->poll(now_ns);
+  const bool up = port_->service(now_ns);
   if (link_was_up_ && !up) {
     ++stats_.link_down_events;
     link_down_pub_.store(stats_.link_down_events, std::memory_order_relaxed);
@@ -71,10 +71,9 @@ void FirmwareLoop::run(const std::atomic<bool>& stop) {
 
   if (options_.lock_step) {
     while (!stop.load(std::memory_order_relaxed)) {
-      if (port_->nativeHandle() >= 0) {
-        static_cast<void>(port_->waitReadable(options_.poll_ns));
-      } else if (clock_->sleepUntil(clock_->nowNs() + options_.poll_ns) == hal::SleepResult::kError) {
-        ++stats_.sleep_errors;  // link down: no descriptor to wait on, pace on the clock
+      if (port_->waitReadable(options_.poll_ns) == hal::WaitResult::kCannotWait &&
+          clock_->sleepUntil(clock_->nowNs() + options_.poll_ns) == hal::SleepResult::kError) {
+        ++stats_.sleep_errors;  // port closed: nothing to wait on, pace on the clock
       }
       const std::uint64_t now = clock_->nowNs();
       if (options_.end_ns != 0U && now >= options_.end_ns) {

@@ -2,7 +2,7 @@
 // period, in one of two timing modes, with nothing in the loop that allocates, locks, logs or blocks (other
 // than the pacing wait):
 //   free-running  sleep to an absolute deadline (LoopTimer), run one ControllerNode iteration, supervise the
-//                 link (SocketCanPort::poll), hand the telemetry row to the ring; late deadlines are skipped
+//                 link (CanPort::service), hand the telemetry row to the ring; late deadlines are skipped
 //                 and counted as overruns.
 //   lock-step     wait (bounded by poll_ns) until a frame is pending, then run one iteration: the navigation
 //                 source sets the pace (deterministic HIL); the bounded wait keeps the supervisor looking at
@@ -16,15 +16,15 @@
 #include <cstdint>
 
 #include "app/ControllerNode.hpp"
-#include "app/SpscRing.hpp"
-#include "hal/linux/MonotonicClock.hpp"
-#include "hal/linux/SocketCanPort.hpp"
+#include "hal/CanPort.hpp"
+#include "hal/Clock.hpp"
+#include "runtime/SpscRing.hpp"
 #include "telemetry/TelemetryRecord.hpp"
 
 namespace auv::runtime {
 
 /// 4096 rows ≈ 80 s of 50 Hz telemetry in flight; a full ring drops rows (counted), never waits.
-using TelemetryRing = app::SpscRing<telemetry::TelemetryRecord, 4096>;
+using TelemetryRing = SpscRing<telemetry::TelemetryRecord, 4096>;
 
 struct LoopOptions {
   bool lock_step = false;
@@ -50,8 +50,8 @@ struct LoopStats {
 class FirmwareLoop {
  public:
   /// Nothing may dangle; ring may be null (no telemetry).
-  FirmwareLoop(hal::linux_backend::SocketCanPort& port, hal::linux_backend::MonotonicClock& clock,
-               app::ControllerNode& node, TelemetryRing* ring, const LoopOptions& options);
+  FirmwareLoop(hal::CanPort& port, hal::Clock& clock, app::ControllerNode& node, TelemetryRing* ring,
+               const LoopOptions& options);
 
   /// Runs until `stop` is set or options.end_ns is reached, then sends Standby zeros once. Loop thread only.
   void run(const std::atomic<bool>& stop);
@@ -74,8 +74,8 @@ class FirmwareLoop {
  private:
   void iterate(std::uint64_t now_ns);
 
-  hal::linux_backend::SocketCanPort* port_;
-  hal::linux_backend::MonotonicClock* clock_;
+  hal::CanPort* port_;
+  hal::Clock* clock_;
   app::ControllerNode* node_;
   TelemetryRing* ring_;
   LoopOptions options_;

@@ -43,7 +43,7 @@ std::string formatSummary(const RunSummaryInput& in) {
     << "nav_counter_jump=" << nav.counter_jump << "\n"
     << "nav_out_of_range=" << nav.out_of_range << "\n"
     << "nav_stale=" << nav.stale << "\n"
-    << "rx_unknown_id=" << n.stats().rx_unknown_id << "\n"
+    << "rx_unknown_id=" << n.rxUnknownIds() << "\n"
     << "rx_drain_limit=" << n.stats().rx_drain_limit << "\n"
     << "op_accepted=" << op.accepted << "\n"
     << "op_rejected=" << op.bad_length + op.bad_crc + op.counter_jump + op.out_of_range << "\n"

@@ -28,7 +28,7 @@
 #include <cstddef>
 #include <type_traits>
 
-namespace auv::app {
+namespace auv::runtime {
 
 // Destructive interference size assumed for x86-64 and Cortex-A (64-byte lines). A constant instead of
 // std::hardware_destructive_interference_size, whose value GCC warns may differ between compiler flags.
@@ -122,4 +122,4 @@ class SpscRing {
   alignas(kCacheLineBytes) alignas(T) std::array<T, N> slots_{};
 };
 
-}  // namespace auv::app
+}  // namespace auv::runtime

@@ -1,6 +1,6 @@
 // TelemetryRecord.hpp — one telemetry row as plain data (trivially copyable, fixed size), the unit the 1 kHz
-// loop hands to the writer thread through app::SpscRing: app::NodeTelemetry holds Eigen objects, which are
-// not trivially copyable. OS-free and allocation-free: the loop thread calls select() and fromNode().
+// loop hands to the writer thread through runtime::SpscRing: app::NodeTelemetry holds Eigen objects, which
+// are not trivially copyable. OS-free and allocation-free: the loop thread calls select() and fromNode().
 // Which rows are kept (TelemetryCsv.hpp): lock-step → answered samples whose NavState.Tick is a multiple of
 // `every` (tick = NavState.Tick); free-running → every `every`-th iteration (tick = iteration − 1).
 #pragma once

@@ -1,6 +1,8 @@
 // InProcessBus.cpp — delivery and attachment of the in-process bus (semantics in the header).
 #include "hal/inproc/InProcessBus.hpp"
 
+#include <chrono>
+
 namespace auv::hal {
 namespace {
 
@@ -55,13 +57,55 @@ void InProcessBus::detach(InProcessPort& port) {
 }
 
 IoResult InProcessBus::transmit(InProcessPort& from, const CanFrame& frame) {
+  if (threading_ == BusThreading::kSingle) {
+    return transmitLocked(from, frame);
+  }
+  IoResult r = IoResult::kOk;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    r = transmitLocked(from, frame);
+  }
+  if (r == IoResult::kOk) {
+    frames_.notify_all();
+  }
+  return r;
+}
+
+IoResult InProcessBus::take(InProcessPort& port, CanFrame& frame) {
+  if (threading_ == BusThreading::kSingle) {
+    return port.rx_.pop(frame) ? IoResult::kOk : IoResult::kWouldBlock;
+  }
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return port.rx_.pop(frame) ? IoResult::kOk : IoResult::kWouldBlock;
+}
+
+std::size_t InProcessBus::pendingOf(const InProcessPort& port) {
+  if (threading_ == BusThreading::kSingle) {
+    return port.rx_.size();
+  }
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return port.rx_.size();
+}
+
+WaitResult InProcessBus::waitFor(InProcessPort& port, std::uint64_t timeout_ns) {
+  if (threading_ == BusThreading::kSingle) {
+    // Nobody else can deliver while this thread waits: answer at once.
+    return port.rx_.size() > 0U ? WaitResult::kReadable : WaitResult::kTimeout;
+  }
+  std::unique_lock<std::mutex> lock(mutex_);
+  const bool any =
+      frames_.wait_for(lock, std::chrono::nanoseconds(timeout_ns), [&port] { return port.rx_.size() > 0U; });
+  return any ? WaitResult::kReadable : WaitResult::kTimeout;
+}
+
+IoResult InProcessBus::transmitLocked(InProcessPort& from, const CanFrame& frame) {
   if (!wellFormed(frame)) {
     return IoResult::kError;  // a real controller rejects this frame too (SocketCAN: EINVAL)
   }
   // Pass 1: every receiver must have room, or nobody gets the frame.
   for (std::size_t i = 0U; i < count_; ++i) {
     InProcessPort* p = ports_[i];
-    const bool receives = (p != &from || from.receive_own_) && p->accepting();
+    const bool receives = (p != &from || from.receive_own_) && p->accepting(frame);
     if (receives && p->rx_.full()) {
       return IoResult::kWouldBlock;
     }
@@ -70,7 +114,7 @@ IoResult InProcessBus::transmit(InProcessPort& from, const CanFrame& frame) {
   stamped.timestamp_ns = now_ns_;
   for (std::size_t i = 0U; i < count_; ++i) {
     InProcessPort* p = ports_[i];
-    if ((p != &from || from.receive_own_) && p->accepting()) {
+    if ((p != &from || from.receive_own_) && p->accepting(frame)) {
       const bool pushed = p->rx_.push(stamped);
       static_cast<void>(pushed);  // room was checked in pass 1
     }

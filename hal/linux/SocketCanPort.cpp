@@ -119,9 +119,14 @@ SocketCanPort::SocketCanPort(const SocketCanConfig& config)
     std::copy(config.interface_name.begin(), config.interface_name.end(), name_.begin());
     name_length_ = config.interface_name.size();
   }
-  filters_overflow_ = config.filters.size() > filters_.size();
-  filter_count_ = std::min(config.filters.size(), filters_.size());
-  std::copy_n(config.filters.begin(), filter_count_, filters_.begin());
+  static_cast<void>(configure(config.filters));
+}
+
+bool SocketCanPort::configure(std::span<const CanIdFilter> filters) {
+  filters_overflow_ = filters.size() > filters_.size();
+  filter_count_ = std::min(filters.size(), filters_.size());
+  std::copy_n(filters.begin(), filter_count_, filters_.begin());
+  return !filters_overflow_;
 }
 
 SocketCanPort::~SocketCanPort() {
@@ -405,7 +410,7 @@ void SocketCanPort::handleErrorFrame(std::uint32_t can_id, const std::uint8_t* d
   }
 }
 
-bool SocketCanPort::poll(std::uint64_t now_ns) {
+bool SocketCanPort::service(std::uint64_t now_ns) {
   if (!wanted_open_) {
     return false;
   }
@@ -440,16 +445,16 @@ bool SocketCanPort::poll(std::uint64_t now_ns) {
   return status_.link_up;
 }
 
-bool SocketCanPort::waitReadable(std::uint64_t timeout_ns) const {
+WaitResult SocketCanPort::waitReadable(std::uint64_t timeout_ns) {
   if (fd_ < 0) {
-    return false;
+    return WaitResult::kCannotWait;
   }
   pollfd entry{fd_, POLLIN, 0};
   timespec timeout{};
   timeout.tv_sec = static_cast<time_t>(timeout_ns / kNsPerSecond);
   timeout.tv_nsec = static_cast<long>(timeout_ns % kNsPerSecond);
   const int rc = ppoll(&entry, 1U, &timeout, nullptr);
-  return rc > 0;
+  return rc > 0 ? WaitResult::kReadable : WaitResult::kTimeout;
 }
 
 }  // namespace auv::hal::linux_backend

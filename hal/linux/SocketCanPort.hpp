@@ -8,7 +8,7 @@
 //             status() and are consumed; returns the first data frame, kWouldBlock, or kError (link down).
 //   While the link is down both return kError at once, without a system call.
 // Off the tight path (e.g. every loop iteration after write, or from a slower task in the same thread):
-//   poll(now_ns) checks the interface and re-opens the socket once it is up again, at most once per
+//   service(now_ns) checks the interface and re-opens the socket once it is up again, at most once per
 //   reconnect_interval_ns. It costs one ioctl per interval while the link is up.
 //
 // Receive timestamps: the kernel stamps frames on arrival with CLOCK_REALTIME (SO_TIMESTAMPNS). We
@@ -43,13 +43,17 @@ class SocketCanPort final : public CanPort {
 
   /// Copies the configuration; does not touch the system. Call open() next.
   explicit SocketCanPort(const SocketCanConfig& config);
-  ~SocketCanPort() override;
+  ~SocketCanPort();
   SocketCanPort(SocketCanPort&&) = delete;
   SocketCanPort& operator=(SocketCanPort&&) = delete;
 
-  /// Opens and binds the socket (init time; not real-time). Failing is not final: poll() keeps trying.
+  /// Replaces the filters given in the configuration (hal::CanPort::configure); used at the next open.
+  [[nodiscard]] bool configure(std::span<const CanIdFilter> filters) override;
+  /// Opens and binds the socket (init time; not real-time). Failing is not final: service() keeps trying.
   [[nodiscard]] SocketCanOpenResult open();
-  /// Closes the socket; send/receive return kError and poll() stops reconnecting until open() again.
+  /// hal::CanPort::activate: open(); the outcome in detail is lastOpenResult().
+  [[nodiscard]] bool activate() override { return open().ok(); }
+  /// Closes the socket; send/receive return kError and service() stops reconnecting until open() again.
   void close();
 
   [[nodiscard]] IoResult send(const CanFrame& frame) override;
@@ -58,11 +62,11 @@ class SocketCanPort final : public CanPort {
 
   /// Link supervision and reconnect (see the file comment). `now_ns` is monotonic time, used only for
   /// rate limiting. Returns status().link_up afterwards.
-  bool poll(std::uint64_t now_ns);
+  bool service(std::uint64_t now_ns) override;
 
-  /// Wait until a frame (or a socket error) is pending or timeout_ns has passed. Blocking: for lock-step
-  /// mode and tests, never for the free-running tight path. Returns true when something is pending.
-  [[nodiscard]] bool waitReadable(std::uint64_t timeout_ns) const;
+  /// Wait until a frame (or a socket error) is pending or timeout_ns has passed (hal::CanPort). Blocking:
+  /// for lock-step mode and tests, never for the free-running tight path. kCannotWait while closed.
+  [[nodiscard]] WaitResult waitReadable(std::uint64_t timeout_ns) override;
 
   [[nodiscard]] const SocketCanDiagnostics& diagnostics() const { return diagnostics_; }
   /// Last open/reconnect outcome.
@@ -90,7 +94,7 @@ class SocketCanPort final : public CanPort {
 
   int fd_ = -1;
   int ifindex_ = 0;
-  bool wanted_open_ = false;  //!< open() was called and close() was not: poll() may reconnect
+  bool wanted_open_ = false;  //!< open() was called and close() was not: service() may reconnect
   bool ever_opened_ = false;  //!< a later successful open counts as a reconnect
   bool attempted_ = false;    //!< last_attempt_ns_ is valid
   std::uint64_t last_attempt_ns_ = 0U;

@@ -8,6 +8,8 @@
 #include <span>
 #include <string_view>
 
+#include "hal/CanFilter.hpp"
+
 namespace auv::hal::linux_backend {
 
 /// Most CAN_RAW_FILTER entries one port takes (the kernel allows 512; we need a handful per node).
@@ -18,13 +20,8 @@ inline constexpr std::size_t kInterfaceNameCapacity = 16U;
 /// for a cable or adapter coming back and costs nothing measurable).
 inline constexpr std::uint64_t kDefaultReconnectIntervalNs = 100'000'000U;
 
-/// Accept a data frame when (rx_id & mask) == (id & mask) and its format (11/29 bit) equals `extended`.
-/// Remote (RTR) frames never match.
-struct CanIdFilter {
-  std::uint32_t id = 0U;
-  std::uint32_t mask = 0U;  //!< 0x7FF / 0x1FFFFFFF for an exact match
-  bool extended = false;
-};
+/// The backend-neutral acceptance filter (hal/CanFilter.hpp).
+using CanIdFilter = hal::CanIdFilter;
 
 struct SocketCanConfig {
   std::string_view interface_name;       //!< e.g. "can0", "vcan0"; copied by the SocketCanPort constructor

@@ -1,5 +1,5 @@
 // SystemTuning.cpp — see SystemTuning.hpp.
-#include "runtime/SystemTuning.hpp"
+#include "hal/linux/SystemTuning.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <cstring>
 
-namespace auv::runtime {
+namespace auv::hal::linux_backend {
 
 CpuDmaLatency::~CpuDmaLatency() {
   if (fd_ >= 0) {
@@ -55,4 +55,4 @@ std::array<char, 200> rtThrottlingWarning() {
   return out;
 }
 
-}  // namespace auv::runtime
+}  // namespace auv::hal::linux_backend

@@ -9,7 +9,7 @@
 
 #include <array>
 
-namespace auv::runtime {
+namespace auv::hal::linux_backend {
 
 class CpuDmaLatency {
  public:
@@ -30,4 +30,4 @@ class CpuDmaLatency {
 /// Empty when RT throttling is off (sched_rt_runtime_us = −1); otherwise a one-line explanation.
 [[nodiscard]] std::array<char, 200> rtThrottlingWarning();
 
-}  // namespace auv::runtime
+}  // namespace auv::hal::linux_backend

@@ -80,9 +80,8 @@ std::string formatSummary(const SimLoopSummary& s) {
   return o;
 }
 
-SimLoop::SimLoop(SimNode& sim, hal::Clock& clock, BusWaiter& waiter, PlantCsv* csv,
-                 const SimLoopOptions& options)
-    : sim_(&sim), clock_(&clock), waiter_(&waiter), csv_(csv), options_(options) {}
+SimLoop::SimLoop(SimNode& sim, hal::Clock& clock, PlantCsv* csv, const SimLoopOptions& options)
+    : sim_(&sim), clock_(&clock), port_(&sim.port()), csv_(csv), options_(options) {}
 
 SimLoopEnd SimLoop::run(const std::atomic<bool>& stop) {
   start_ns_ = clock_->nowNs();
@@ -120,8 +119,8 @@ bool SimLoop::waitForPeer(const std::atomic<bool>& stop) {
       end_ = SimLoopEnd::kNoPeer;
       return false;
     }
-    waiter_->service(now);
-    static_cast<void>(waiter_->waitReadable(std::min(kPeerPollNs, options_.peer_wait_ns - waited)));
+    static_cast<void>(port_->service(now));
+    static_cast<void>(port_->waitReadable(std::min(kPeerPollNs, options_.peer_wait_ns - waited)));
   }
 }
 
@@ -154,8 +153,8 @@ SimLoopEnd SimLoop::runLockStep(const std::atomic<bool>& stop) {
         static_cast<void>(sim_->republish());  // same sample, new alive counter (counted in SimNodeStats)
         resend_at = now + options_.answer_timeout_ns;
       }
-      waiter_->service(now);
-      static_cast<void>(waiter_->waitReadable(std::min(resend_at, give_up_at) - now));
+      static_cast<void>(port_->service(now));
+      static_cast<void>(port_->waitReadable(std::min(resend_at, give_up_at) - now));
     }
     last_answer_ns = clock_->nowNs();
     finishTick(k);
@@ -179,7 +178,7 @@ SimLoopEnd SimLoop::runRealtime(const std::atomic<bool>& stop) {
     }
     static_cast<void>(sim_->receiveLatest(k));
     finishTick(k);
-    waiter_->service(clock_->nowNs());
+    static_cast<void>(port_->service(clock_->nowNs()));
     if (k + 1U < options_.ticks) {
       sim_->publish(k + 1U);
     }

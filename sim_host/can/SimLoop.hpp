@@ -21,8 +21,8 @@
 #include <cstdint>
 #include <string>
 
+#include "hal/CanPort.hpp"
 #include "hal/Clock.hpp"
-#include "sim_host/can/BusWaiter.hpp"
 #include "sim_host/offline/PlantCsv.hpp"
 #include "sim_host/offline/SimNode.hpp"
 
@@ -70,7 +70,8 @@ struct SimLoopSummary {
 class SimLoop {
  public:
   /// Nothing may dangle; csv may be null (no plant CSV).
-  SimLoop(SimNode& sim, hal::Clock& clock, BusWaiter& waiter, PlantCsv* csv, const SimLoopOptions& options);
+  /// The loop waits on, and services, the simulator's own port (SimNode::port()).
+  SimLoop(SimNode& sim, hal::Clock& clock, PlantCsv* csv, const SimLoopOptions& options);
 
   /// Runs until the run length, the stop flag, a give-up or no peer. Call once.
   SimLoopEnd run(const std::atomic<bool>& stop);
@@ -84,7 +85,7 @@ class SimLoop {
 
   SimNode* sim_;
   hal::Clock* clock_;
-  BusWaiter* waiter_;
+  hal::CanPort* port_;
   PlantCsv* csv_;
   SimLoopOptions options_;
   SimLoopEnd end_ = SimLoopEnd::kCompleted;

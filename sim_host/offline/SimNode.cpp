@@ -40,6 +40,9 @@ SimNode::SimNode(const Scenario& scenario, const PlantModel& plant, hal::CanPort
   const SensorNoiseParams& n = scenario.noise;
   noise_enabled_ =
       !(n.eta_sigma.isZero(0.0) && n.eta_bias.isZero(0.0) && n.nu_sigma.isZero(0.0) && n.nu_bias.isZero(0.0));
+  // The routing table: one line per received frame (auv_sim's kernel filter list is derived from it).
+  static_cast<void>(rx_.attach<&SimNode::onCommand>(cmd_rx_, *this));
+  static_cast<void>(rx_.observe<&SimNode::onStatus>(protocol::ControllerStatusCodec::kId, *this));
 }
 
 std::uint64_t SimNode::nsOf(std::uint64_t tick) const {
@@ -105,39 +108,52 @@ bool SimNode::republish() {
   return hal::sendCounted(*port_, frame, stats_.tx) == hal::IoResult::kOk;
 }
 
-template <class Apply>
-int SimNode::drain(std::uint64_t tick, Apply&& apply) {
-  const std::uint64_t now_ns = nsOf(tick);
-  hal::CanFrame frame{};
-  int from_controller = 0;
-  for (int read = 0; read < kMaxFramesPerReceive; ++read) {
-    if (port_->receive(frame) != hal::IoResult::kOk) {
-      break;
-    }
-    if (!frame.extended && frame.id == protocol::ControllerStatusCodec::kId) {
-      ++stats_.status_frames;
-      ++from_controller;
-      continue;
-    }
-    if (frame.extended || frame.id != protocol::ThrusterCmdCodec::kId) {
-      ++stats_.rx_unknown_id;
-      continue;
-    }
-    ++from_controller;
-    if (cmd_rx_.onFrame(frame, now_ns) != protocol::RxResult::kAccepted) {
-      continue;
-    }
-    protocol::ThrusterCmdMsg msg;
-    if (cmd_rx_.latest(now_ns, msg) != protocol::Freshness::kFresh) {
-      continue;
-    }
-    apply(msg);
+int SimNode::drain(std::uint64_t tick, DrainMode mode) {
+  drain_mode_ = mode;
+  drain_tick_ = tick;
+  from_controller_ = 0;
+  have_newest_ = false;
+  static_cast<void>(rx_.drain(*port_, nsOf(tick), kMaxFramesPerReceive));
+  stats_.rx_unknown_id = rx_.unknownIds();
+  return from_controller_;
+}
+
+void SimNode::onStatus(protocol::RxResult /*r*/, std::uint64_t /*now_ns*/) {
+  ++stats_.status_frames;
+  ++from_controller_;
+}
+
+void SimNode::onCommand(protocol::RxResult r, std::uint64_t now_ns) {
+  ++from_controller_;
+  protocol::ThrusterCmdMsg msg;
+  if (r != protocol::RxResult::kAccepted || cmd_rx_.latest(now_ns, msg) != protocol::Freshness::kFresh) {
+    return;
   }
-  return from_controller;
+  switch (drain_mode_) {
+    case DrainMode::kIgnore:
+      ++stats_.ignored_commands;
+      break;
+    case DrainMode::kAnswer:
+      if (answered_ || msg.nav_tick != static_cast<std::uint32_t>(drain_tick_)) {
+        ++stats_.ignored_commands;  // a late answer, a Standby frame between samples, or a duplicate
+        return;
+      }
+      applyCommand(msg, drain_tick_);
+      answered_ = true;
+      answered_tick_ = drain_tick_;
+      break;
+    case DrainMode::kNewest:
+      if (have_newest_) {
+        ++stats_.ignored_commands;  // superseded by a newer frame in the same drain
+      }
+      newest_ = msg;
+      have_newest_ = true;
+      break;
+  }
 }
 
 int SimNode::drainPending(std::uint64_t tick) {
-  return drain(tick, [this](const protocol::ThrusterCmdMsg& /*msg*/) { ++stats_.ignored_commands; });
+  return drain(tick, DrainMode::kIgnore);
 }
 
 void SimNode::applyCommand(const protocol::ThrusterCmdMsg& msg, std::uint64_t tick) {
@@ -155,33 +171,16 @@ bool SimNode::receive(std::uint64_t tick) {
   if (answered_ && answered_tick_ != tick) {
     answered_ = false;
   }
-  const auto wire_tick = static_cast<std::uint32_t>(tick);
-  drain(tick, [&](const protocol::ThrusterCmdMsg& msg) {
-    if (answered_ || msg.nav_tick != wire_tick) {
-      ++stats_.ignored_commands;  // a late answer, a Standby frame between samples, or a duplicate
-      return;
-    }
-    applyCommand(msg, tick);
-    answered_ = true;
-    answered_tick_ = tick;
-  });
+  static_cast<void>(drain(tick, DrainMode::kAnswer));
   return answered_;
 }
 
 bool SimNode::receiveLatest(std::uint64_t tick) {
-  bool have = false;
-  protocol::ThrusterCmdMsg newest;
-  drain(tick, [&](const protocol::ThrusterCmdMsg& msg) {
-    if (have) {
-      ++stats_.ignored_commands;  // superseded by a newer frame in the same drain
-    }
-    newest = msg;
-    have = true;
-  });
-  if (have) {
-    applyCommand(newest, tick);
+  static_cast<void>(drain(tick, DrainMode::kNewest));
+  if (have_newest_) {
+    applyCommand(newest_, tick);
   }
-  return have;
+  return have_newest_;
 }
 
 void SimNode::advance(std::uint64_t tick) {

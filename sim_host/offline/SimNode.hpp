@@ -16,6 +16,8 @@
 // Simulated time is tick·dt in both modes (also for the receive channel's stale check).
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 
 #include "core/Types.hpp"
@@ -23,6 +25,7 @@
 #include "protocol/AliveCounter.hpp"
 #include "protocol/NavStateMsg.hpp"
 #include "protocol/RxChannel.hpp"
+#include "protocol/RxDispatcher.hpp"
 #include "protocol/ThrusterCmdCodec.hpp"
 #include "sim_host/env/OceanCurrent.hpp"
 #include "sim_host/env/SensorNoise.hpp"
@@ -50,6 +53,8 @@ class SimNode {
   /// Every 10th tick an EscFeedback frame (100 Hz at 1 kHz; config/can/README.md frame schedule).
   static constexpr std::uint64_t kEscFeedbackEvery = 10U;
   static constexpr int kMaxFramesPerReceive = 64;  //!< bound of one receive call's drain loop
+  /// Receive routes: ThrusterCmd (validated) and ControllerStatus (observed only).
+  static constexpr std::size_t kRxRoutes = 2U;
 
   /// The plant model and the port must outlive the node. The scenario is read here only.
   SimNode(const Scenario& scenario, const PlantModel& plant, hal::CanPort& port);
@@ -84,6 +89,10 @@ class SimNode {
   [[nodiscard]] const core::Measurement& lastMeasurement() const { return measurement_; }
   [[nodiscard]] const protocol::RxCounters& commandCounters() const { return cmd_rx_.counters(); }
   [[nodiscard]] const SimNodeStats& stats() const { return stats_; }
+  /// The port the node sends and receives on (SimLoop waits on it and services it).
+  [[nodiscard]] hal::CanPort& port() { return *port_; }
+  /// The identifiers this node receives, as exact-match acceptance filters (install them in the kernel).
+  [[nodiscard]] std::array<hal::CanIdFilter, kRxRoutes> rxFilters() const { return rx_.filterArray(); }
   [[nodiscard]] const OperatorConsole& operatorConsole() const { return operator_; }
   [[nodiscard]] int thrusterCount() const { return thruster_count_; }
   [[nodiscard]] double dt() const { return dt_s_; }
@@ -92,10 +101,17 @@ class SimNode {
   [[nodiscard]] double timeOf(std::uint64_t tick) const { return static_cast<double>(tick) * dt_s_; }
   [[nodiscard]] std::uint64_t nsOf(std::uint64_t tick) const;
   void sendEscFeedback(std::uint64_t tick);
-  /// Drain the port; calls apply(msg) for every accepted, fresh ThrusterCmd. Returns the controller frames
-  /// read (ThrusterCmd or ControllerStatus).
-  template <class Apply>
-  int drain(std::uint64_t tick, Apply&& apply);
+  /// What a drain does with each accepted, fresh ThrusterCmd.
+  enum class DrainMode : std::uint8_t {
+    kIgnore,  //!< count it as ignored (drainPending)
+    kAnswer,  //!< apply the first one answering the drained tick (receive)
+    kNewest,  //!< keep the newest; the caller applies it (receiveLatest)
+  };
+  /// Drain the port (bounded) through the routing table. Returns the controller frames read (ThrusterCmd
+  /// or ControllerStatus, valid or not).
+  int drain(std::uint64_t tick, DrainMode mode);
+  void onCommand(protocol::RxResult r, std::uint64_t now_ns);
+  void onStatus(protocol::RxResult r, std::uint64_t now_ns);
   void applyCommand(const protocol::ThrusterCmdMsg& msg, std::uint64_t tick);
 
   const PlantModel* plant_;
@@ -111,6 +127,12 @@ class SimNode {
   bool noise_enabled_ = false;  //!< any σ or bias non-zero
   OperatorConsole operator_;
   protocol::RxChannel<protocol::ThrusterCmdCodec> cmd_rx_;
+  protocol::RxDispatcher<kRxRoutes> rx_{};
+  DrainMode drain_mode_ = DrainMode::kIgnore;  //!< per-drain state (drain → handlers)
+  std::uint64_t drain_tick_ = 0U;
+  int from_controller_ = 0;
+  bool have_newest_ = false;
+  protocol::ThrusterCmdMsg newest_{};
   protocol::AliveCounter nav_counter_{};
   protocol::AliveCounter esc_counter_{};
   int esc_fault_index_ = -1;  //!< scenario [esc_fault]: this thruster is dead from esc_fault_tick_ on

@@ -20,7 +20,6 @@
 #include "hal/linux/SocketCanPort.hpp"
 #include "protocol/ControllerStatusCodec.hpp"
 #include "protocol/ThrusterCmdCodec.hpp"
-#include "sim_host/can/BusWaiter.hpp"
 #include "sim_host/can/SimLoop.hpp"
 #include "sim_host/offline/PlantCsv.hpp"
 #include "sim_host/offline/Scenario.hpp"
@@ -36,17 +35,6 @@ static_assert(std::atomic<bool>::is_always_lock_free);
 extern "C" void onSignal(int /*sig*/) {
   g_stop.store(true, std::memory_order_relaxed);
 }
-
-/// BusWaiter over the SocketCAN port: poll(2) on the socket, link supervision (reconnect) between ticks.
-class SocketCanWaiter final : public auv::sim::BusWaiter {
- public:
-  explicit SocketCanWaiter(lb::SocketCanPort& port) : port_(&port) {}
-  bool waitReadable(std::uint64_t timeout_ns) override { return port_->waitReadable(timeout_ns); }
-  void service(std::uint64_t now_ns) override { static_cast<void>(port_->poll(now_ns)); }
-
- private:
-  lb::SocketCanPort* port_;
-};
 
 void installSignals() {
   struct sigaction sa {};
@@ -136,12 +124,16 @@ int main(int argc, char** argv) {
     std::cerr << "auv_sim: cannot write " << plant_csv_path << "\n";
     return 2;
   }
-  const std::array<lb::CanIdFilter, 2> filters{{{auv::protocol::ThrusterCmdCodec::kId, 0x7FFU, false},
-                                                {auv::protocol::ControllerStatusCodec::kId, 0x7FFU, false}}};
   lb::SocketCanConfig can_cfg;
   can_cfg.interface_name = interface;
-  can_cfg.filters = filters;
   lb::SocketCanPort port(can_cfg);
+  const std::unique_ptr<auv::sim::PlantModel> plant = sc.vehicle == auv::sim::VehicleKind::kNpsAuv
+                                                          ? auv::sim::makeNpsAuvPlant(sc.variant)
+                                                          : auv::sim::makeBlueRov2HeavyPlant();
+  auv::sim::SimNode sim(sc, *plant, port);
+  // The kernel filter list is the simulator's routing table (SimNode registers what it receives).
+  const auto filters = sim.rxFilters();
+  static_cast<void>(port.configure(filters));
   const lb::SocketCanOpenResult opened = port.open();
   if (!opened.ok()) {
     std::cerr << "auv_sim: cannot open CAN interface " << interface << ": " << lb::toString(opened.error)
@@ -154,12 +146,7 @@ int main(int argc, char** argv) {
     std::cerr << "auv_sim: " << interface << " is not a CAN FD interface (NavState needs 64-byte frames)\n";
     return 2;
   }
-  const std::unique_ptr<auv::sim::PlantModel> plant = sc.vehicle == auv::sim::VehicleKind::kNpsAuv
-                                                          ? auv::sim::makeNpsAuvPlant(sc.variant)
-                                                          : auv::sim::makeBlueRov2HeavyPlant();
-  auv::sim::SimNode sim(sc, *plant, port);
   lb::MonotonicClock clock;
-  SocketCanWaiter waiter(port);
 
   auv::sim::SimLoopOptions opt;
   opt.mode = mode_name == "realtime" ? auv::sim::SimMode::kRealtime : auv::sim::SimMode::kLockStep;
@@ -167,7 +154,7 @@ int main(int argc, char** argv) {
   opt.answer_timeout_ns = static_cast<std::uint64_t>(std::llround(answer_timeout_s * 1e9));
   opt.give_up_ns = static_cast<std::uint64_t>(std::llround(give_up_s * 1e9));
   opt.peer_wait_ns = static_cast<std::uint64_t>(std::llround(peer_wait_s * 1e9));
-  auv::sim::SimLoop loop(sim, clock, waiter, &csv, opt);
+  auv::sim::SimLoop loop(sim, clock, &csv, opt);
 
   // 3. Run.
   installSignals();

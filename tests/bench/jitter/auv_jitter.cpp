@@ -186,16 +186,14 @@ void* e2eFirmware(void* arg) {
   if (!law.init(job->fw->core, job->fw->initial_eta)) {
     return nullptr;
   }
-  const std::array<lb::CanIdFilter, 2> filters{{{auv::protocol::NavStateCodec::kId, 0x7FFU, false},
-                                                {auv::protocol::EStopArmCodec::kId, 0x7FFU, false}}};
   lb::SocketCanConfig cfg;
   cfg.interface_name = job->ifname;
-  cfg.filters = filters;
   lb::SocketCanPort port(cfg);
-  if (!port.open().ok()) {
+  ControllerNode node(port, law, job->fw->nodeConfig(auv::config::LoopTiming::kLockStep));
+  const auto filters = node.rxFilters();  // the node's routing table is the kernel filter list
+  if (!port.configure(filters) || !port.activate()) {
     return nullptr;
   }
-  ControllerNode node(port, law, job->fw->nodeConfig(auv::config::LoopTiming::kLockStep));
   lb::MonotonicClock clock;
   auv::app::LoopTiming timing;
   while (!job->stop.load(std::memory_order_relaxed)) {
@@ -243,7 +241,7 @@ void runE2e(E2eJob& job, const lb::RealtimeThreadOptions& rt) {
     const std::uint64_t give_up = sent + job.interval_ns;
     while (!answered) {
       const std::uint64_t now = clock.nowNs();
-      if (now >= give_up || !peer.waitReadable(give_up - now)) {
+      if (now >= give_up || peer.waitReadable(give_up - now) != auv::hal::WaitResult::kReadable) {
         break;
       }
       auv::hal::CanFrame f{};

@@ -2,7 +2,7 @@
 // many wrap-arounds, and two-thread stress runs (meant to be run under ThreadSanitizer as well) that
 // check every record arrives whole, once, in order, and that popped + dropped = pushed.
 // No timed assertions: the threads only yield while waiting.
-#include "app/SpscRing.hpp"
+#include "runtime/SpscRing.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@
 
 namespace {
 
-using auv::app::SpscRing;
+using auv::runtime::SpscRing;
 
 // A multi-word record so a torn or early read (slot read before the producer finished writing it)
 // shows up as an integrity failure even without a sanitizer.
@@ -36,9 +36,10 @@ bool intact(const Record& r) {
 }
 
 static_assert(SpscRing<int, 8>::capacity() == 8U);
-static_assert(alignof(SpscRing<int, 8>) >= auv::app::kCacheLineBytes, "indices must sit on their own lines");
+static_assert(alignof(SpscRing<int, 8>) >= auv::runtime::kCacheLineBytes,
+              "indices must sit on their own lines");
 // head line + consumer line + at least one line of slots
-static_assert(sizeof(SpscRing<char, 2>) >= 3U * auv::app::kCacheLineBytes);
+static_assert(sizeof(SpscRing<char, 2>) >= 3U * auv::runtime::kCacheLineBytes);
 
 TEST(SpscRing, FreshRingIsEmptyAndPopLeavesOutputUntouched) {
   SpscRing<int, 4> ring;

@@ -259,15 +259,15 @@ TEST_F(SocketCanPortTest, LinkDownIsAnErrorAndReconnectRestoresTraffic) {
   EXPECT_EQ(a_.send(makeFrame(0x10U, 1U)), IoResult::kError) << "stays down without a syscall";
 
   const std::uint64_t t0 = 1'000'000'000U;
-  EXPECT_FALSE(a_.poll(t0));
+  EXPECT_FALSE(a_.service(t0));
   EXPECT_EQ(a_.diagnostics().reconnect_attempts, 1U);
   EXPECT_EQ(a_.lastOpenResult().error, SocketCanOpenError::kInterfaceDown);
-  EXPECT_FALSE(a_.poll(t0 + 1'000'000U));
+  EXPECT_FALSE(a_.service(t0 + 1'000'000U));
   EXPECT_EQ(a_.diagnostics().reconnect_attempts, 1U) << "attempts are rate-limited";
 
   AUV_REQUIRE_SHELL("ip link set dev " + ifname_ + " up");
-  EXPECT_TRUE(a_.poll(t0 + kDefaultReconnectIntervalNs));
-  EXPECT_TRUE(b_.poll(t0 + kDefaultReconnectIntervalNs));
+  EXPECT_TRUE(a_.service(t0 + kDefaultReconnectIntervalNs));
+  EXPECT_TRUE(b_.service(t0 + kDefaultReconnectIntervalNs));
   EXPECT_EQ(a_.status().reconnects, 1U);
   EXPECT_EQ(b_.status().reconnects, 1U);
   const CanFrame f = makeFrame(0x11U, 8U);
@@ -279,13 +279,13 @@ TEST_F(SocketCanPortTest, LinkDownIsAnErrorAndReconnectRestoresTraffic) {
 TEST_F(SocketCanPortTest, SupervisionNoticesARecreatedInterfaceWithoutTraffic) {
   // An unplugged USB adapter comes back as a new device (new ifindex): the old socket is dead.
   const std::uint64_t t0 = 5'000'000'000U;
-  EXPECT_TRUE(a_.poll(t0));
+  EXPECT_TRUE(a_.service(t0));
   AUV_REQUIRE_SHELL("ip link del dev " + ifname_);
   AUV_REQUIRE_SHELL("ip link add dev " + ifname_ + " type vcan && ip link set up dev " + ifname_);
   const std::uint64_t t1 = t0 + kDefaultReconnectIntervalNs;
-  EXPECT_TRUE(a_.poll(t1)) << "poll() must find the new device and re-open on it";
+  EXPECT_TRUE(a_.service(t1)) << "service() must find the new device and re-open on it";
   EXPECT_EQ(a_.status().reconnects, 1U);
-  EXPECT_TRUE(b_.poll(t1));
+  EXPECT_TRUE(b_.service(t1));
   const CanFrame f = makeFrame(0x12U, 2U);
   ASSERT_EQ(a_.send(f), IoResult::kOk);
   CanFrame got;
@@ -294,9 +294,9 @@ TEST_F(SocketCanPortTest, SupervisionNoticesARecreatedInterfaceWithoutTraffic) {
 }
 
 TEST_F(SocketCanPortTest, WaitReadableWakesForAFrameAndTimesOutWithout) {
-  EXPECT_FALSE(b_.waitReadable(20'000'000U)) << "nothing pending";
+  EXPECT_EQ(b_.waitReadable(20'000'000U), hal::WaitResult::kTimeout) << "nothing pending";
   ASSERT_EQ(a_.send(makeFrame(0x13U, 1U)), IoResult::kOk);
-  EXPECT_TRUE(b_.waitReadable(2'000'000'000U));
+  EXPECT_EQ(b_.waitReadable(2'000'000'000U), hal::WaitResult::kReadable);
   CanFrame got;
   EXPECT_EQ(b_.receive(got), IoResult::kOk);
   EXPECT_EQ(b_.receive(got), IoResult::kWouldBlock) << "receive() itself never waits";
@@ -304,7 +304,7 @@ TEST_F(SocketCanPortTest, WaitReadableWakesForAFrameAndTimesOutWithout) {
 
 TEST_F(SocketCanPortTest, ClosedPortStaysClosed) {
   a_.close();
-  EXPECT_FALSE(a_.poll(10'000'000'000U));
+  EXPECT_FALSE(a_.service(10'000'000'000U));
   EXPECT_EQ(a_.diagnostics().reconnect_attempts, 0U);
   EXPECT_EQ(a_.send(makeFrame(0x10U, 1U)), IoResult::kError);
 }

@@ -1,6 +1,9 @@
 # Closed-loop tests of the offline runner and of auv_sim's loop (label closedloop): the paper comparison,
 # the firmware flow (arming, fw/plant CSVs), determinism, bad scenarios, the simulator node's bus rules.
 file(GLOB _offline_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Test.cpp)
+if(CMAKE_CROSSCOMPILING)
+  list(FILTER _offline_tests EXCLUDE REGEX "FirmwareLoopInProcessTest")
+endif()
 foreach(src IN LISTS _offline_tests)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -8,6 +11,12 @@ foreach(src IN LISTS _offline_tests)
   target_compile_definitions(${name} PRIVATE AUV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   gtest_discover_tests(${name} PROPERTIES LABELS closedloop DISCOVERY_TIMEOUT 60)
 endforeach()
+# The real auv_fw loop (free-running, 1 kHz on the monotonic clock) against the simulator's loop over the
+# in-process bus: it links the firmware runtime. Host only: under qemu-user a 1 kHz two-thread run is not
+# real time.
+if(TARGET FirmwareLoopInProcessTest)
+  target_link_libraries(FirmwareLoopInProcessTest PRIVATE auv_fw_runtime auv_hal_inproc)
+endif()
 
 # The same results on every target: the digests of the shipped scenarios' offline runs against one committed
 # list (cross_identity.cmake; docs/vehicle-computer.md). In a cross build auv_offline runs under qemu-user.

@@ -20,6 +20,7 @@
 #include "sim_host/offline/Scenario.hpp"
 #include "sim_host/offline/SimNode.hpp"
 #include "telemetry/TelemetryCsv.hpp"
+#include "tests/hal/ForwardingPort.hpp"
 #include "tests/sim_host/offline/CsvTestSupport.hpp"
 
 namespace auv::sim {
@@ -46,9 +47,9 @@ class FakeClock final : public hal::Clock {
 };
 
 /// The simulator's port with a lossy wire: drops the NavState frames whose send number is listed.
-class LossyPort final : public hal::CanPort {
+class LossyPort final : public test::ForwardingPort {
  public:
-  explicit LossyPort(hal::CanPort& inner) : inner_(&inner) {}
+  explicit LossyPort(hal::CanPort& inner) : ForwardingPort(inner) {}
   void dropNavSends(std::vector<std::uint64_t> which) { drop_ = std::move(which); }
   [[nodiscard]] hal::IoResult send(const hal::CanFrame& frame) override {
     if (frame.id == protocol::NavStateCodec::kId) {
@@ -58,26 +59,24 @@ class LossyPort final : public hal::CanPort {
         return hal::IoResult::kOk;  // lost on the wire: the sender cannot know
       }
     }
-    return inner_->send(frame);
+    return inner().send(frame);
   }
-  [[nodiscard]] hal::IoResult receive(hal::CanFrame& frame) override { return inner_->receive(frame); }
-  [[nodiscard]] hal::CanPortStatus status() const override { return inner_->status(); }
   [[nodiscard]] std::uint64_t dropped() const { return dropped_; }
 
  private:
-  hal::CanPort* inner_;
   std::vector<std::uint64_t> drop_;
   std::uint64_t nav_sends_ = 0U;
   std::uint64_t dropped_ = 0U;
 };
 
-/// The "firmware process": one controller-node iteration per wait, with its own 1 ms iteration clock.
-class FirmwareInTheWait final : public BusWaiter {
+/// The simulator's port, seen through the "firmware process": one controller-node iteration per wait, with
+/// its own 1 ms iteration clock.
+class FirmwareInTheWait final : public test::ForwardingPort {
  public:
-  FirmwareInTheWait(hal::InProcessBus& bus, app::ControllerNode* node, telemetry::TelemetryCsv* csv,
-                    FakeClock& clock)
-      : bus_(&bus), node_(node), csv_(csv), clock_(&clock) {}
-  bool waitReadable(std::uint64_t timeout_ns) override {
+  FirmwareInTheWait(hal::CanPort& sim_port, hal::InProcessBus& bus, app::ControllerNode* node,
+                    telemetry::TelemetryCsv* csv, FakeClock& clock)
+      : ForwardingPort(sim_port), bus_(&bus), node_(node), csv_(csv), clock_(&clock) {}
+  hal::WaitResult waitReadable(std::uint64_t timeout_ns) override {
     if (node_ != nullptr) {
       fw_now_ns_ += 1'000'000U;
       bus_->setTimeNs(fw_now_ns_);
@@ -87,9 +86,12 @@ class FirmwareInTheWait final : public BusWaiter {
       }
     }
     clock_->advance(timeout_ns);
-    return node_ != nullptr;
+    return node_ != nullptr ? hal::WaitResult::kReadable : hal::WaitResult::kTimeout;
   }
-  void service(std::uint64_t /*now_ns*/) override { ++services_; }
+  bool service(std::uint64_t /*now_ns*/) override {
+    ++services_;
+    return true;
+  }
   std::uint64_t services_ = 0U;
 
  private:
@@ -124,20 +126,20 @@ LoopRun runLoop(const Scenario& sc, const std::string& plant_csv, const std::str
   EXPECT_TRUE(bus.attach(sim_port) && bus.attach(fw_port));
   LossyPort lossy(sim_port);
   lossy.dropNavSends(drop_nav_sends);
-  SimNode sim(sc, *plant, lossy);
   app::CoreControlLaw law;
   EXPECT_TRUE(law.init(sc.core, sc.firmware.initial_eta));
   app::ControllerNode node(fw_port, law, sc.firmware.nodeConfig(config::LoopTiming::kLockStep));
   telemetry::TelemetryCsv telemetry(fw_csv, sc.core.thrusters.count, sc.dt(), sc.firmware.telemetry_every,
                                     true);
   EXPECT_TRUE(telemetry.ok());
-  PlantCsv csv(plant_csv, sim.thrusterCount(), sc.dt(), sc.firmware.telemetry_every);
   FakeClock clock;
-  FirmwareInTheWait fw(bus, &node, &telemetry, clock);
+  FirmwareInTheWait fw(lossy, bus, &node, &telemetry, clock);
+  SimNode sim(sc, *plant, fw);
+  PlantCsv csv(plant_csv, sim.thrusterCount(), sc.dt(), sc.firmware.telemetry_every);
   SimLoopOptions opt;
   opt.mode = SimMode::kLockStep;
   opt.ticks = static_cast<std::uint64_t>(std::llround(sc.duration_s / sc.dt()));
-  SimLoop loop(sim, clock, fw, &csv, opt);
+  SimLoop loop(sim, clock, &csv, opt);
   const std::atomic<bool> stop{false};
   const SimLoopEnd end = loop.run(stop);
   EXPECT_TRUE(csv.close());
@@ -197,13 +199,13 @@ TEST(SimLoopLockStepTest, ASilentControllerMakesTheLoopGiveUpOrFindNoPeer) {
   ASSERT_TRUE(bus.attach(sim_port) && bus.attach(other));
   const std::atomic<bool> stop{false};
   {
-    SimNode sim(sc, *plant, sim_port);
     FakeClock clock;
-    FirmwareInTheWait nobody(bus, nullptr, nullptr, clock);
+    FirmwareInTheWait nobody(sim_port, bus, nullptr, nullptr, clock);
+    SimNode sim(sc, *plant, nobody);
     SimLoopOptions opt;
     opt.ticks = 100U;
     opt.peer_wait_ns = 0U;  // start at once
-    SimLoop loop(sim, clock, nobody, nullptr, opt);
+    SimLoop loop(sim, clock, nullptr, opt);
     EXPECT_EQ(loop.run(stop), SimLoopEnd::kGaveUp);
     const SimLoopSummary s = loop.summary();
     EXPECT_EQ(s.ticks, 0U);
@@ -211,12 +213,12 @@ TEST(SimLoopLockStepTest, ASilentControllerMakesTheLoopGiveUpOrFindNoPeer) {
     EXPECT_EQ(s.resends, 49U);
   }
   {
-    SimNode sim(sc, *plant, sim_port);
     FakeClock clock;
-    FirmwareInTheWait nobody(bus, nullptr, nullptr, clock);
+    FirmwareInTheWait nobody(sim_port, bus, nullptr, nullptr, clock);
+    SimNode sim(sc, *plant, nobody);
     SimLoopOptions opt;
     opt.ticks = 100U;
-    SimLoop loop(sim, clock, nobody, nullptr, opt);
+    SimLoop loop(sim, clock, nullptr, opt);
     EXPECT_EQ(loop.run(stop), SimLoopEnd::kNoPeer);
     EXPECT_EQ(loop.summary().node.nav_sent, 0U);  // nothing sent into the void
   }

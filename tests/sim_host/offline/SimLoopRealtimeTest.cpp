@@ -18,6 +18,7 @@
 #include "sim_host/offline/PlantCsv.hpp"
 #include "sim_host/offline/Scenario.hpp"
 #include "sim_host/offline/SimNode.hpp"
+#include "tests/hal/ForwardingPort.hpp"
 #include "tests/sim_host/offline/CsvTestSupport.hpp"
 
 namespace auv::sim {
@@ -58,10 +59,15 @@ class FirmwareWhileSleeping final : public hal::Clock {
   std::uint64_t late_by_ns_ = 0U;
 };
 
-class NoWait final : public BusWaiter {
+/// The simulator's port, counting service() calls (once per tick) and never waiting.
+class NoWait final : public test::ForwardingPort {
  public:
-  bool waitReadable(std::uint64_t /*timeout_ns*/) override { return false; }
-  void service(std::uint64_t /*now_ns*/) override { ++services_; }
+  explicit NoWait(hal::CanPort& inner) : ForwardingPort(inner) {}
+  hal::WaitResult waitReadable(std::uint64_t /*timeout_ns*/) override { return hal::WaitResult::kTimeout; }
+  bool service(std::uint64_t /*now_ns*/) override {
+    ++services_;
+    return true;
+  }
   std::uint64_t services_ = 0U;
 };
 
@@ -82,19 +88,19 @@ RealtimeRun runRealtime(double duration_s, std::uint64_t late_at, std::uint64_t 
   hal::InProcessPort sim_port;
   hal::InProcessPort fw_port;
   EXPECT_TRUE(bus.attach(sim_port) && bus.attach(fw_port));
-  SimNode sim(sc, *plant, sim_port);
+  NoWait waiter(sim_port);
+  SimNode sim(sc, *plant, waiter);
   app::CoreControlLaw law;
   EXPECT_TRUE(law.init(sc.core, sc.firmware.initial_eta));
   app::ControllerNode node(fw_port, law, sc.firmware.nodeConfig(config::LoopTiming::kFreeRunning));
   FirmwareWhileSleeping clock(bus, node);
   clock.lateAt(late_at, late_by_ns);
-  NoWait waiter;
   SimLoopOptions opt;
   opt.mode = SimMode::kRealtime;
   opt.ticks = static_cast<std::uint64_t>(std::llround(duration_s / sc.dt()));
   opt.peer_wait_ns = 0U;
   PlantCsv csv(plant_csv, sim.thrusterCount(), sc.dt(), sc.firmware.telemetry_every);
-  SimLoop loop(sim, clock, waiter, &csv, opt);
+  SimLoop loop(sim, clock, &csv, opt);
   const std::atomic<bool> stop{false};
   const SimLoopEnd end = loop.run(stop);
   EXPECT_EQ(waiter.services_, opt.ticks);

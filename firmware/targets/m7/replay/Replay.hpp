@@ -16,6 +16,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 
 #include "app/ControlLaw.hpp"
 #include "app/ControllerNode.hpp"
@@ -91,6 +92,7 @@ class ReplayCoreLaw final : public app::ControlLaw {
   ReplayTiming& timing() { return timing_; }
 
   static void* operator new(std::size_t) = delete;
+  // NOLINTNEXTLINE(misc-new-delete-overloads): operator new is deleted above; see the class comment.
   static void operator delete(void* /*unused*/) { __builtin_trap(); }
 
  private:
@@ -113,12 +115,21 @@ class ReplayPort final : public hal::CanPort {
   [[nodiscard]] hal::IoResult send(const hal::CanFrame& frame) override;
   [[nodiscard]] hal::IoResult receive(hal::CanFrame& frame) override;
   [[nodiscard]] hal::CanPortStatus status() const override;
+  /// No kernel, nothing to filter or open: every frame the replay queues is the node's.
+  [[nodiscard]] bool configure(std::span<const hal::CanIdFilter> /*filters*/) override { return true; }
+  [[nodiscard]] bool activate() override { return true; }
+  /// The replay queues a step's frames before the node runs: nothing to wait for.
+  [[nodiscard]] hal::WaitResult waitReadable(std::uint64_t /*timeout_ns*/) override {
+    return rx_count_ > 0U ? hal::WaitResult::kReadable : hal::WaitResult::kTimeout;
+  }
+  bool service(std::uint64_t /*now_ns*/) override { return true; }
 
   /// Take the ThrusterCmd sent since the last call (false when none). O(1).
   bool takeCommand(hal::CanFrame& frame);
   [[nodiscard]] std::uint32_t statusFrames() const { return status_frames_; }
 
   static void* operator new(std::size_t) = delete;
+  // NOLINTNEXTLINE(misc-new-delete-overloads): operator new is deleted above; see the class comment.
   static void operator delete(void* /*unused*/) { __builtin_trap(); }
 
  private:
