@@ -7,7 +7,16 @@
 // it). Losing so many thrusters that the wrench cannot be produced is the core's kFaultNoThrusters → fault.
 #include "app/ControllerNode.hpp"
 
+#include <type_traits>
+
 namespace auv::app {
+
+// The wire vocabulary (protocol/WireTypes.hpp) and the core's must be the same types: messages are handed
+// to the law and back without a copy.
+static_assert(protocol::kWireDof == core::kDof);
+static_assert(protocol::kWireThrusterSlots == core::kMaxThrusters);
+static_assert(std::is_same_v<protocol::WireVector6, core::Vector6>);
+static_assert(std::is_same_v<protocol::WireThrusterVector, core::ThrusterVector>);
 
 ControllerNode::ControllerNode(hal::CanPort& port, ControlLaw& law, ActuatorOutput& output,
                                const ControllerNodeConfig& config)

@@ -1,10 +1,13 @@
 # auv_protocol: the CAN codec shared by firmware and simulator. OS-free like the core (no heap, no exceptions).
-# Links auv_core for the message vocabulary (core::Vector6, ThrusterVector) and wrapAngle.
+# Its message vocabulary is its own (protocol/WireTypes.hpp: fixed-size Eigen vectors), so it links Eigen and
+# the HAL's frame headers, not the control core.
 auv_glob_library(auv_protocol
   SOURCE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
   INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/..
-  PUBLIC_LIBS auv_hal_headers auv_core
+  PUBLIC_LIBS auv_hal_headers Eigen3::Eigen
   PRIVATE_LIBS auv_embedded_flags)
+# The same Eigen configuration as the core in every translation unit that sees Eigen (one definition rule).
+target_compile_definitions(auv_protocol PUBLIC EIGEN_RUNTIME_NO_MALLOC)
 
 # tests/CMakeLists.txt links the protocol tests with `auv_hal`, which no other file defines; without a
 # target of that name the link line would carry a bare -lauv_hal. It names the OS-free HAL interfaces,

@@ -16,7 +16,7 @@ std::size_t byteOf(int i) {
 }  // namespace
 
 EncodeStatus EscFeedbackCodec::encode(const Message& msg, std::uint8_t counter, hal::CanFrame& out) {
-  for (int i = 0; i < core::kMaxThrusters; ++i) {
+  for (int i = 0; i < kWireThrusterSlots; ++i) {
     if (!std::isfinite(msg.thrust_N(i))) {
       return EncodeStatus::kNonFinite;
     }
@@ -24,7 +24,7 @@ EncodeStatus EscFeedbackCodec::encode(const Message& msg, std::uint8_t counter, 
   startFrame(out, kId, kLength, kFd);
   out.data[kFaultMaskByte] = msg.fault_mask;
   bool saturated = false;
-  for (int i = 0; i < core::kMaxThrusters; ++i) {
+  for (int i = 0; i < kWireThrusterSlots; ++i) {
     const std::int64_t raw = quantize(msg.thrust_N(i), kThrust, saturated);
     putI16Le(out.data, byteOf(i), static_cast<std::int16_t>(raw));
   }
@@ -38,7 +38,7 @@ DecodeStatus EscFeedbackCodec::decode(const hal::CanFrame& frame, Message& out) 
     return env;
   }
   Message m{};
-  for (int i = 0; i < core::kMaxThrusters; ++i) {
+  for (int i = 0; i < kWireThrusterSlots; ++i) {
     const std::int64_t raw = getI16Le(frame.data, byteOf(i));
     if (!rawInRange(raw, kThrust)) {
       return DecodeStatus::kOutOfRange;

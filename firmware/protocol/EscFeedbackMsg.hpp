@@ -4,13 +4,13 @@
 
 #include <cstdint>
 
-#include "core/Types.hpp"
+#include "protocol/WireTypes.hpp"
 
 namespace auv::protocol {
 
 struct EscFeedbackMsg {
-  core::ThrusterVector thrust_N = core::ThrusterVector::Zero();  //!< measured/estimated thrust [N]
-  std::uint8_t fault_mask = 0U;  //!< bit i set: thruster slot i reports a fault
+  WireThrusterVector thrust_N = WireThrusterVector::Zero();  //!< measured/estimated thrust [N]
+  std::uint8_t fault_mask = 0U;                              //!< bit i set: thruster slot i reports a fault
 };
 
 }  // namespace auv::protocol

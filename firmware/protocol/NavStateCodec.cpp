@@ -3,17 +3,16 @@
 
 #include <cmath>
 
-#include "core/Kinematics.hpp"
 #include "protocol/ByteOrder.hpp"
 #include "protocol/FrameEnvelope.hpp"
 
 namespace auv::protocol {
 namespace {
 
-constexpr int kValues = 2 * core::kDof;
+constexpr int kValues = 2 * kWireDof;
 
 double valueAt(const NavStateMsg& m, int i) {
-  return (i < core::kDof) ? m.eta(i) : m.nu(i - core::kDof);
+  return (i < kWireDof) ? m.eta(i) : m.nu(i - kWireDof);
 }
 
 std::size_t byteOf(int i) {
@@ -24,18 +23,18 @@ std::size_t byteOf(int i) {
 
 const FixedPoint& NavStateCodec::format(int index) {
   switch (index) {
-    case core::kX:
-    case core::kY:
-    case core::kZ:
+    case kWireX:
+    case kWireY:
+    case kWireZ:
       return kPosition;
-    case core::kRoll:
-    case core::kYaw:
+    case kWireRoll:
+    case kWireYaw:
       return kAngle;
-    case core::kPitch:
+    case kWirePitch:
       return kPitch;
-    case core::kDof + 0:
-    case core::kDof + 1:
-    case core::kDof + 2:
+    case kWireDof + 0:
+    case kWireDof + 1:
+    case kWireDof + 2:
       return kLinearVelocity;
     default:
       return kAngularRate;
@@ -53,8 +52,8 @@ EncodeStatus NavStateCodec::encode(const Message& msg, std::uint8_t counter, hal
   bool saturated = false;
   for (int i = 0; i < kValues; ++i) {
     double v = valueAt(msg, i);
-    if (i == core::kRoll || i == core::kYaw) {
-      v = core::wrapAngle(v);  // periodic: the wire carries the principal value
+    if (i == kWireRoll || i == kWireYaw) {
+      v = principalAngle(v);  // periodic: the wire carries the principal value
     }
     const std::int64_t raw = quantize(v, format(i), saturated);
     putI32Le(out.data, byteOf(i), static_cast<std::int32_t>(raw));
@@ -75,10 +74,10 @@ DecodeStatus NavStateCodec::decode(const hal::CanFrame& frame, Message& out) {
       return DecodeStatus::kOutOfRange;
     }
     const double v = dequantize(raw, format(i));
-    if (i < core::kDof) {
+    if (i < kWireDof) {
       m.eta(i) = v;
     } else {
-      m.nu(i - core::kDof) = v;
+      m.nu(i - kWireDof) = v;
     }
   }
   m.tick = getU32Le(frame.data, kTickByte);

@@ -5,14 +5,14 @@
 
 #include <cstdint>
 
-#include "core/Types.hpp"
+#include "protocol/WireTypes.hpp"
 
 namespace auv::protocol {
 
 struct NavStateMsg {
-  core::Vector6 eta = core::Vector6::Zero();  //!< [x y z [m], φ θ ψ [rad]]; φ, ψ on the wire in (−π, π]
-  core::Vector6 nu = core::Vector6::Zero();  //!< [u v w [m/s], p q r [rad/s]]
-  std::uint32_t tick = 0U;                   //!< navigation sample number (source's 1 kHz tick)
+  WireVector6 eta = WireVector6::Zero();  //!< [x y z [m], φ θ ψ [rad]]; φ, ψ on the wire in (−π, π]
+  WireVector6 nu = WireVector6::Zero();   //!< [u v w [m/s], p q r [rad/s]]
+  std::uint32_t tick = 0U;                //!< navigation sample number (source's 1 kHz tick)
 };
 
 }  // namespace auv::protocol

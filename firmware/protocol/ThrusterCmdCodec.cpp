@@ -20,7 +20,7 @@ EncodeStatus ThrusterCmdCodec::encode(const Message& msg, std::uint8_t counter, 
   if (ready > kThrusterReadinessMax) {
     return EncodeStatus::kNonFinite;
   }
-  for (int i = 0; i < core::kMaxThrusters; ++i) {
+  for (int i = 0; i < kWireThrusterSlots; ++i) {
     if (!std::isfinite(msg.command(i))) {
       return EncodeStatus::kNonFinite;
     }
@@ -29,7 +29,7 @@ EncodeStatus ThrusterCmdCodec::encode(const Message& msg, std::uint8_t counter, 
   out.data[kReadinessByte] = ready;
   putU32Le(out.data, kNavTickByte, msg.nav_tick);
   bool saturated = false;
-  for (int i = 0; i < core::kMaxThrusters; ++i) {
+  for (int i = 0; i < kWireThrusterSlots; ++i) {
     const std::int64_t raw = quantize(msg.command(i), kCommand, saturated);
     putI16Le(out.data, byteOf(i), static_cast<std::int16_t>(raw));
   }
@@ -47,7 +47,7 @@ DecodeStatus ThrusterCmdCodec::decode(const hal::CanFrame& frame, Message& out) 
     return DecodeStatus::kOutOfRange;
   }
   Message m{};
-  for (int i = 0; i < core::kMaxThrusters; ++i) {
+  for (int i = 0; i < kWireThrusterSlots; ++i) {
     const std::int64_t raw = getI16Le(frame.data, byteOf(i));
     if (!rawInRange(raw, kCommand)) {
       return DecodeStatus::kOutOfRange;

@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "core/Types.hpp"
+#include "protocol/WireTypes.hpp"
 
 namespace auv::protocol {
 
@@ -17,8 +17,8 @@ enum class ThrusterReadiness : std::uint8_t {
 inline constexpr std::uint8_t kThrusterReadinessMax = 1U;
 
 struct ThrusterCmdMsg {
-  core::ThrusterVector command = core::ThrusterVector::Zero();  //!< normalised [-1, 1] per thruster slot
-  std::uint32_t nav_tick = 0U;  //!< NavState.tick this command was computed from
+  WireThrusterVector command = WireThrusterVector::Zero();  //!< normalised [-1, 1] per thruster slot
+  std::uint32_t nav_tick = 0U;                              //!< NavState.tick this command was computed from
   ThrusterReadiness readiness = ThrusterReadiness::kStandby;
 };
 

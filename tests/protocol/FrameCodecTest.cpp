@@ -65,9 +65,9 @@ TEST(E2e, CrcCoversDataIdAndEveryByteButTheCrc) {
 TEST(NavStateCodec, LittleEndianByteLayout) {
   NavStateMsg m;
   m.tick = 0x12345678U;
-  m.eta(core::kX) = 1.0;    // 10000 raw = 0x00002710
-  m.eta(core::kY) = -1e-4;  // −1 raw
-  m.nu(5) = 0.5;            // r: 500000 raw = 0x0007A120, last value, bytes 52..55
+  m.eta(kWireX) = 1.0;    // 10000 raw = 0x00002710
+  m.eta(kWireY) = -1e-4;  // −1 raw
+  m.nu(5) = 0.5;          // r: 500000 raw = 0x0007A120, last value, bytes 52..55
   hal::CanFrame f;
   ASSERT_EQ(NavStateCodec::encode(m, 0U, f), EncodeStatus::kOk);
   EXPECT_EQ(f.id, 0x110U);
@@ -164,7 +164,7 @@ TEST(NavStateCodec, QuantisationBoundsWrapAndDeterminism) {
     ASSERT_EQ(NavStateCodec::decode(f, d), DecodeStatus::kOk);
     for (int i = 0; i < 6; ++i) {
       double err_eta = d.eta(i) - m.eta(i);
-      if (i == core::kRoll || i == core::kYaw) {
+      if (i == kWireRoll || i == kWireYaw) {
         EXPECT_GT(d.eta(i), -std::numbers::pi - 1e-7);
         EXPECT_LE(d.eta(i), std::numbers::pi + 1e-7);
         err_eta = std::remainder(err_eta, 2.0 * std::numbers::pi);
@@ -182,15 +182,15 @@ TEST(NavStateCodec, QuantisationBoundsWrapAndDeterminism) {
 
 TEST(NavStateCodec, SaturatesOutsideTheEnvelopeButStaysDecodable) {
   NavStateMsg m;
-  m.eta(core::kX) = 3e5;
-  m.eta(core::kPitch) = 2.0;
+  m.eta(kWireX) = 3e5;
+  m.eta(kWirePitch) = 2.0;
   m.nu(0) = -80.0;
   hal::CanFrame f;
   ASSERT_EQ(NavStateCodec::encode(m, 0U, f), EncodeStatus::kSaturated);
   NavStateMsg d;
   ASSERT_EQ(NavStateCodec::decode(f, d), DecodeStatus::kOk);
-  EXPECT_DOUBLE_EQ(d.eta(core::kX), 1e5);
-  EXPECT_NEAR(d.eta(core::kPitch), 1.5707964, 1e-12);
+  EXPECT_DOUBLE_EQ(d.eta(kWireX), 1e5);
+  EXPECT_NEAR(d.eta(kWirePitch), 1.5707964, 1e-12);
   EXPECT_DOUBLE_EQ(d.nu(0), -50.0);
 }
 

@@ -44,7 +44,7 @@ TEST(NoHeap, EncodeDecodeDispatchNeverAllocate) {
   for (std::uint32_t k = 0; k < 1000U; ++k) {
     NavStateMsg n;
     n.tick = k;
-    n.eta(core::kYaw) = 0.01 * k;
+    n.eta(kWireYaw) = 0.01 * k;
     hal::CanFrame f;
     ASSERT_EQ(NavStateCodec::encode(n, nav_counter.next(), f), EncodeStatus::kOk);
     ASSERT_EQ(rx.dispatch(f, k * 1'000'000ULL), RxResult::kAccepted);

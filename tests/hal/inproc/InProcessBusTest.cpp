@@ -150,7 +150,7 @@ TEST(InProcessBus, ProtocolFramesArriveBitIdentical) {
   for (std::uint32_t k = 0; k < 40U; ++k) {
     protocol::NavStateMsg m;
     m.tick = k;
-    m.eta(core::kZ) = 0.01 * k;
+    m.eta(protocol::kWireZ) = 0.01 * k;
     m.nu(0) = 1.5;
     CanFrame out;
     ASSERT_EQ(protocol::NavStateCodec::encode(m, static_cast<std::uint8_t>(k), out),
