@@ -1,7 +1,7 @@
 // ControlLaw.hpp — what the controller node calls once per navigation sample: measurement in, commands and
-// telemetry out (core::CoreOutput). The firmware's law is the control core (NN or PD); the simulator adds a
-// computed-torque law with the exact plant model behind the same interface, so every controller is fed and
-// read through the same CAN path.
+// telemetry out (core::CoreOutput). Every law is the control core's one pipeline (NN, PD, or computed torque
+// with a plant model the simulator supplies through core::CtModel), so every controller is fed and read
+// through the same CAN path.
 #pragma once
 
 #include <cstdint>
