@@ -59,12 +59,12 @@ build: configure
 # on this 2-core machine: about 25 s of CPU per translation unit (Eigen-heavy headers), so about 15 min
 # for the 72 of firmware/, hal/ and sim_host/ with TIDY_JOBS=2; the 74 of tests/ would take CI past that
 # again, so they are in lint-tests, run by make check-all.
-# TIDY_SKIP: files (regex, from the repository root) left out for now because their warnings wait for
-# their owner's change in progress; empty it when that lands.
+# TIDY_SKIP: files (regex, from the repository root) to leave out, e.g. while a change to them is in
+# progress; empty on main.
 CLANG_FORMAT ?= clang-format-14
 RUN_CLANG_TIDY ?= run-clang-tidy-14
 TIDY_JOBS ?= 2
-TIDY_SKIP ?= firmware/runtime/main/auv_fw\.cpp|hal/linux/SystemTuning\.cpp|sim_host/can/main/auv_sim\.cpp
+TIDY_SKIP ?=
 tidy = $(RUN_CLANG_TIDY) -clang-tidy-binary clang-tidy-14 -p $(BUILD_DIR) -j $(TIDY_JOBS) -quiet \
   '^$(CURDIR)/(?!($(TIDY_SKIP))$$)($(1))/'
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <system_error>
 
 namespace auv::hal::linux_backend {
 
@@ -20,15 +21,17 @@ CpuDmaLatency::~CpuDmaLatency() {
 bool CpuDmaLatency::hold() {
   fd_ = ::open("/dev/cpu_dma_latency", O_WRONLY | O_CLOEXEC);
   if (fd_ < 0) {
+    const int err = errno;
     static_cast<void>(std::snprintf(why_.data(), why_.size(),
                                     "/dev/cpu_dma_latency: %s (CPU idle states stay enabled)",
-                                    std::strerror(errno)));
+                                    std::generic_category().message(err).c_str()));
     return false;
   }
   const std::int32_t zero_us = 0;  // [µs] the kernel's PM QoS takes a binary s32
   if (::write(fd_, &zero_us, sizeof(zero_us)) != static_cast<ssize_t>(sizeof(zero_us))) {
-    static_cast<void>(
-        std::snprintf(why_.data(), why_.size(), "/dev/cpu_dma_latency: write: %s", std::strerror(errno)));
+    const int err = errno;
+    static_cast<void>(std::snprintf(why_.data(), why_.size(), "/dev/cpu_dma_latency: write: %s",
+                                    std::generic_category().message(err).c_str()));
     static_cast<void>(::close(fd_));
     fd_ = -1;
     return false;

@@ -15,6 +15,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
 #include "app/ControlLaw.hpp"
@@ -225,7 +226,9 @@ void report(const auv::runtime::RunSummaryInput& in, const std::string& summary_
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   CLI::App app{"auv_fw: the AUV controller firmware (NN trajectory tracking, CAN FD via SocketCAN)"};
   Options o;
   addOptions(app, o);
@@ -310,7 +313,7 @@ int main(int argc, char** argv) {
   // observe the loop until it returns.
   const lb::SdNotify notify = lb::SdNotify::fromEnvironment();
   if (const int err = notify.send("READY=1"); err != 0) {
-    std::cerr << "warning: sd_notify READY=1: " << std::strerror(err) << "\n";
+    std::cerr << "warning: sd_notify READY=1: " << std::generic_category().message(err) << "\n";
   }
   observeLoop(loop, notify, *clock, fw.can_interface);
   static_cast<void>(notify.send("STOPPING=1"));
@@ -332,4 +335,16 @@ int main(int argc, char** argv) {
     return 2;
   }
   return 0;
+}
+
+}  // namespace
+
+// Start-up uses the standard library (CLI11, iostreams, TOML): a failure it throws is reported, not escaped.
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "auv_fw: " << e.what() << "\n";
+    return 2;
+  }
 }

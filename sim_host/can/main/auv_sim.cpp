@@ -15,6 +15,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <system_error>
 
 #include "hal/linux/MonotonicClock.hpp"
 #include "hal/linux/SocketCanPort.hpp"
@@ -47,7 +48,9 @@ void installSignals() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   CLI::App app{"auv_sim: the AUV plant simulator on a CAN bus (lock-step or real time)"};
   std::string scenario_path;
   std::string interface;
@@ -137,8 +140,9 @@ int main(int argc, char** argv) {
   const lb::SocketCanOpenResult opened = port.open();
   if (!opened.ok()) {
     std::cerr << "auv_sim: cannot open CAN interface " << interface << ": " << lb::toString(opened.error)
-              << (opened.sys_errno != 0 ? std::string(" (") + std::strerror(opened.sys_errno) + ")"
-                                        : std::string())
+              << (opened.sys_errno != 0
+                      ? std::string(" (") + std::generic_category().message(opened.sys_errno) + ")"
+                      : std::string())
               << "\n";
     return 2;
   }
@@ -189,4 +193,16 @@ int main(int argc, char** argv) {
     return 3;
   }
   return csv_ok ? 0 : 2;
+}
+
+}  // namespace
+
+// Start-up uses the standard library (CLI11, iostreams, TOML): a failure it throws is reported, not escaped.
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "auv_sim: " << e.what() << "\n";
+    return 2;
+  }
 }
