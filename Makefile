@@ -4,9 +4,11 @@
 #                 qemu-user, the Cortex-M7 image under qemu-system-arm, and the Debian package checks (CI runs
 #                 this; docs/vehicle-computer.md)
 #   make lint   — the style CI enforces (part of make test): clang-format 14 over every tracked C/C++ file and
-#                 clang-tidy 14 (.clang-tidy, every warning an error) over firmware/, hal/ and sim_host/
-#   make check-all — make test, plus the armhf build and suite under qemu-arm, the cross suites in full and
-#                 clang-tidy over tests/ (lint-tests)
+#                 clang-tidy 14 (.clang-tidy but its static analyzer, every warning an error) over firmware/,
+#                 hal/ and sim_host/
+#   make check-all — make test, plus the armhf build and suite under qemu-arm, the cross suites in full, the
+#                 clang static analyzer over firmware/, hal/, sim_host/ (lint-analyzer) and clang-tidy over
+#                 tests/ (lint-tests)
 #   make demo   — the paper's experiment offline and over CAN (auv_sim + auv_fw on vcan), metrics table, plots
 #   make bench  — Google Benchmark programs and the loop-jitter benchmark next to cyclictest (not part of make test)
 PRESET ?= release
@@ -26,7 +28,7 @@ CROSS_PACKAGES := g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user google
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm \
   dpkg-dev file lintian adduser systemd
 
-.PHONY: deps deps-cross configure build lint lint-format lint-tidy lint-tests test test-host test-aarch64 \
+.PHONY: deps deps-cross configure build lint lint-format lint-tidy lint-analyzer lint-tests test test-host test-aarch64 \
   test-armhf test-m7 build-aarch64 build-armhf build-m7 check-all demo bench clean deb deb-check
 
 # $(call install-missing,<packages>): apt-get install those not installed yet.
@@ -55,16 +57,20 @@ build: configure
 
 # Style (make lint, the first step of make test): lint-format fails on any clang-format difference in a
 # tracked C/C++ file; lint-tidy runs clang-tidy on the project's own translation units from the release
-# build's compile database (configure writes it; nothing needs building) and fails on any warning. Measured
-# on this 2-core machine: about 25 s of CPU per translation unit (Eigen-heavy headers), so about 15 min
-# for the 72 of firmware/, hal/ and sim_host/ with TIDY_JOBS=2; the 74 of tests/ would take CI past that
-# again, so they are in lint-tests, run by make check-all.
+# build's compile database (configure writes it; nothing needs building) and fails on any warning.
+# CI's hour: the Clang static analyzer (clang-analyzer-*, the path-sensitive checks of .clang-tidy) costs
+# about 15 s of the 35 s of CPU each of the 83 translation units of firmware/, hal/ and sim_host/ takes
+# (Eigen-heavy headers; measured on this 2-core machine), so make test runs every other check of
+# .clang-tidy (lint-tidy, about 14 min with TIDY_JOBS=2) and make check-all adds the analyzer over the same
+# files (lint-analyzer) and every check over the 93 of tests/ (lint-tests).
 # TIDY_SKIP: files (regex, from the repository root) to leave out, e.g. while a change to them is in
 # progress; empty on main.
 CLANG_FORMAT ?= clang-format-14
 RUN_CLANG_TIDY ?= run-clang-tidy-14
 TIDY_JOBS ?= 2
 TIDY_SKIP ?=
+# The analyzer part of .clang-tidy (its Checks list, with the same exclusions and their reasons).
+ANALYZER_CHECKS = $(shell sed -n 's/^ *\(-\?clang-analyzer-[^,]*\),.*/\1/p' .clang-tidy | paste -sd, -)
 tidy = $(RUN_CLANG_TIDY) -clang-tidy-binary clang-tidy-14 -p $(BUILD_DIR) -j $(TIDY_JOBS) -quiet \
   '^$(CURDIR)/(?!($(TIDY_SKIP))$$)($(1))/'
 
@@ -74,7 +80,10 @@ lint-format: deps
 	git ls-files -z '*.cpp' '*.hpp' '*.h' | xargs -0 $(CLANG_FORMAT) --dry-run -Werror
 
 lint-tidy: configure
-	$(call tidy,firmware|hal|sim_host)
+	$(call tidy,firmware|hal|sim_host) -checks=-clang-analyzer-*
+
+lint-analyzer: configure
+	$(call tidy,firmware|hal|sim_host) -checks=-*,$(ANALYZER_CHECKS)
 
 lint-tests: configure
 	$(call tidy,tests)
@@ -96,7 +105,7 @@ test-aarch64 test-armhf test-m7: test-%: build-%
 # takes about 20 min on this 2-core machine (the slowest of the four), and the cross suites in full (the five
 # long closed-loop runs under qemu-user, several minutes each; make test covers their scenarios bit for bit
 # through CrossIdentity).
-check-all: test build-armhf lint-tests
+check-all: test build-armhf lint-analyzer lint-tests
 	ctest --preset armhf -j $(JOBS)
 	ctest --preset aarch64-all -j $(JOBS)
 	ctest --preset armhf-all -j $(JOBS)
