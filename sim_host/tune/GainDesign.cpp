@@ -1,0 +1,297 @@
+// GainDesign.cpp — the design procedure of GainDesign.hpp (docs/nn-controller.md §11.5,
+// docs/gain-design.md §2).
+#include "sim_host/tune/GainDesign.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <sstream>
+
+#include "core/allocation/ThrusterEffectiveness.hpp"
+#include "core/allocation/WeightedPseudoInverse.hpp"
+#include "sim_host/tune/LoopMargin.hpp"
+#include "sim_host/tune/TidyNumber.hpp"
+
+namespace auv::tune {
+
+namespace {
+
+constexpr int kGainDigits = 3;    // significant digits of every gain in the file (docs/gain-design.md §3)
+constexpr int kLambdaDigits = 2;  // Λ: a tidy value
+/// The anti-windup hold of config/controller/npsauv_paper_normalised.toml (measured there; rule 6 says it
+/// only bounds a limit cycle, so the design must not rely on it).
+constexpr double kAdaptationHoldShortfall = 0.2;
+
+std::string fmt(double value, int digits = kGainDigits) {
+  return tidyText(roundSignificant(value, digits), digits);
+}
+
+bool allFinite(const core::Vector6& v) {
+  return v.allFinite();
+}
+
+/// Empty when the inputs are usable, else what is wrong.
+std::string checkInputs(const DesignInputs& in) {
+  if (!allFinite(in.inertia) || (in.inertia.array() <= 0.0).any()) {
+    return "inertia: every M_ii must be finite and > 0 [kg, kg m²]";
+  }
+  if (!std::isfinite(in.lag_s) || in.lag_s < 0.0) {
+    return "lag: T must be finite and ≥ 0 [s]";
+  }
+  if (!std::isfinite(in.dt_s) || in.dt_s <= 0.0) {
+    return "dt: the control period must be finite and > 0 [s]";
+  }
+  if (in.hidden_units < 1) {
+    return "hidden units: N_h must be ≥ 1";
+  }
+  const NavigationNoise& n = in.noise;
+  for (const core::Vector6* v : {&n.eta_sigma, &n.nu_sigma, &n.eta_drift_sigma, &n.nu_drift_sigma}) {
+    if (!allFinite(*v) || (v->array() < 0.0).any()) {
+      return "noise: every σ must be finite and ≥ 0";
+    }
+  }
+  for (const core::Vector6* v : {&n.eta_drift_tau_s, &n.nu_drift_tau_s}) {
+    if (!allFinite(*v) || (v->array() <= 0.0).any()) {
+      return "noise: every drift correlation time must be finite and > 0 [s]";
+    }
+  }
+  if (in.layout.count < 1 || in.layout.count > core::kMaxThrusters || !core::layoutValid(in.layout)) {
+    return "thrusters: the layout is not valid (count, directions, limits)";
+  }
+  for (int j = 0; j < in.layout.count; ++j) {
+    if (!(in.allocation_weights(j) > 0.0) || !std::isfinite(in.allocation_weights(j))) {
+      return "thrusters: allocation weight of thruster " + std::to_string(j) + " must be finite and > 0";
+    }
+  }
+  const DesignRules& r = in.rules;
+  if (!(r.max_crossover_rad_s > r.min_crossover_rad_s) || !(r.min_crossover_rad_s > 0.0) ||
+      !(r.crossover_step > 0.0 && r.crossover_step < 1.0)) {
+    return "rules: need max crossover > min crossover > 0 and 0 < step < 1";
+  }
+  return {};
+}
+
+/// Per-tick increment of a Gauss–Markov drift: σ·√(2(1 − e^(−dt/τ))) (SensorNoise.hpp's exact
+/// discretisation).
+core::Vector6 driftStep(const core::Vector6& sigma, const core::Vector6& tau_s, double dt_s) {
+  core::Vector6 out;
+  for (int i = 0; i < core::kDof; ++i) {
+    out(i) = sigma(i) * std::sqrt(2.0 * (1.0 - std::exp(-dt_s / tau_s(i))));
+  }
+  return out;
+}
+
+/// One rule a candidate breaks: its kind ("phase margin", "noise rule 5 (rate)", …), how far (value/limit,
+/// > 1 means broken) and the sentence for the report.
+struct Failure {
+  std::string kind;
+  double excess = 0.0;
+  std::string text;
+};
+
+struct Candidate {
+  GainDesign design;
+  std::vector<Failure> failures;
+};
+
+/// One sentence per kind: the worst failure of that kind, and how many more of the same kind there are.
+std::string summarise(const std::vector<Failure>& failures) {
+  std::vector<std::string> kinds;
+  for (const Failure& f : failures) {
+    bool seen = false;
+    for (const std::string& k : kinds) {
+      seen = seen || k == f.kind;
+    }
+    if (!seen) {
+      kinds.push_back(f.kind);
+    }
+  }
+  std::string out;
+  for (const std::string& k : kinds) {
+    const Failure* worst = nullptr;
+    int count = 0;
+    for (const Failure& f : failures) {
+      if (f.kind == k) {
+        ++count;
+        if (worst == nullptr || f.excess > worst->excess) {
+          worst = &f;
+        }
+      }
+    }
+    out += (out.empty() ? "" : "; ") + worst->text;
+    if (count > 1) {
+      out += " (worst of " + std::to_string(count) + " thrusters)";
+    }
+  }
+  return out;
+}
+
+Candidate evaluate(const DesignInputs& in, const core::PseudoInverse& pinv, double omega_c) {
+  Candidate c;
+  GainDesign& d = c.design;
+  const DesignRules& r = in.rules;
+  const double factor = integralFactor(in.hidden_units);
+  d.hidden_units = in.hidden_units;
+  d.omega_c_design_rad_s = omega_c;
+  d.lag_s = in.lag_s;
+  d.dt_s = in.dt_s;
+
+  // Steps 2–4, rounded as they go into the file.
+  const double lambda = roundSignificant(r.lambda_ratio * omega_c, kLambdaDigits);
+  const double f_gain = roundSignificant(r.integral_ratio * omega_c * kPaperKv_per_s / factor, kGainDigits);
+  const double g_gain = roundSignificant(f_gain * kPaperG / kPaperF, kGainDigits);
+  d.omega_i_rad_s = f_gain * factor / kPaperKv_per_s;
+  LoopParams loop{0.0, lambda, d.omega_i_rad_s, in.lag_s, in.dt_s};
+  d.s_over_m = roundSignificant(kpForCrossover_rad_s(loop, omega_c) / kPaperKv_per_s, kGainDigits);
+  d.k_p_rad_s = d.s_over_m * kPaperKv_per_s;
+
+  core::NnControllerParams& p = d.params;
+  p.mode = core::ControllerMode::kNn;
+  p.kv = core::Vector6::Constant(kPaperKv_per_s);
+  p.lambda = core::Vector6::Constant(lambda);
+  for (int i = 0; i < core::kDof; ++i) {
+    p.inertia_scale(i) = roundSignificant(d.s_over_m * in.inertia(i), kGainDigits);
+  }
+  p.f_gain = f_gain;
+  p.g_gain = g_gain;
+  p.adaptation_hold_shortfall = kAdaptationHoldShortfall;
+  // kappa, kz, z_bound, weight_norm_limit, input_scale, init: NnControllerParams defaults = the paper's file.
+
+  // Step 5: the loop with the rounded values, worst DOF (S_i rounding moves K_P by ≤ 0.5 %).
+  d.phase_margin_nn_deg = 180.0;
+  d.phase_margin_pd_deg = 180.0;
+  for (int i = 0; i < core::kDof; ++i) {
+    LoopParams nn{p.inertia_scale(i) / in.inertia(i) * p.kv(i), lambda, d.omega_i_rad_s, in.lag_s, in.dt_s};
+    LoopParams pd = nn;
+    pd.omega_i_rad_s = 0.0;
+    const double wc_nn = crossover_rad_s(nn);
+    const double wc_pd = crossover_rad_s(pd);
+    const double pm_nn = phaseMargin_deg(nn, wc_nn);
+    const double pm_pd = phaseMargin_deg(pd, wc_pd);
+    if (pm_nn < d.phase_margin_nn_deg) {
+      d.phase_margin_nn_deg = pm_nn;
+      d.omega_c_nn_rad_s = wc_nn;
+    }
+    if (pm_pd < d.phase_margin_pd_deg) {
+      d.phase_margin_pd_deg = pm_pd;
+      d.omega_c_pd_rad_s = wc_pd;
+    }
+  }
+  const LoopParams nominal{d.k_p_rad_s, lambda, d.omega_i_rad_s, in.lag_s, in.dt_s};
+  d.lag_bound = lagBound(nominal);
+  d.pd_margin_ceiling_deg = pdMarginCeiling_deg(nominal);
+
+  // Rule 5.
+  const NavigationNoise& n = in.noise;
+  const core::Vector6 eta_step = driftStep(n.eta_drift_sigma, n.eta_drift_tau_s, in.dt_s);
+  const core::Vector6 nu_step = driftStep(n.nu_drift_sigma, n.nu_drift_tau_s, in.dt_s);
+  core::Vector6 tau_step;
+  for (int i = 0; i < core::kDof; ++i) {
+    const double gain = p.inertia_scale(i) * p.kv(i);  // [N s/m, N m s/rad]
+    d.sigma_r(i) = std::hypot(n.nu_sigma(i), lambda * n.eta_sigma(i));
+    d.sigma_tau(i) = gain * d.sigma_r(i);
+    tau_step(i) = gain * std::hypot(nu_step(i), lambda * eta_step(i));
+  }
+  d.noise = checkNoise(in.layout, in.thruster_names, pinv, in.dt_s, d.sigma_tau, tau_step);
+
+  if (d.phase_margin_nn_deg < r.min_phase_margin_deg) {
+    c.failures.push_back({"phase margin", r.min_phase_margin_deg / std::max(d.phase_margin_nn_deg, 1e-9),
+                          "phase margin φ_m(NN) = " + fmt(d.phase_margin_nn_deg) + "° < " +
+                              fmt(r.min_phase_margin_deg) + "°"});
+  }
+  if (d.lag_bound >= 1.0) {
+    c.failures.push_back({"lag bound", d.lag_bound, "hard bound T·(Λ + ω_I) = " + fmt(d.lag_bound) + " ≥ 1"});
+  }
+  for (const ThrusterNoise& t : d.noise) {
+    if (!t.rate_ok) {
+      c.failures.push_back({"rate", t.tick_change_n / (kNoiseRateWindowFraction * t.rate_window_n),
+                            "noise rule 5 (rate), " + t.name + ": tick change " + fmt(t.tick_change_n) +
+                                " N > 0.3 × its " + fmt(t.rate_window_n) + " N window"});
+    }
+    if (!t.range_ok) {
+      c.failures.push_back({"range", kNoiseRangeSigmas * t.sigma_n / (kNoiseRangeFraction * t.limit_n),
+                            "noise rule 5 (range), " + t.name + ": 3σ_f = " + fmt(3.0 * t.sigma_n) +
+                                " N > 0.1 × its " + fmt(t.limit_n) + " N limit"});
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+double integralFactor(int hidden_units) {
+  return 1.0 + static_cast<double>(hidden_units) / 4.0;
+}
+
+DesignOutcome designGains(const DesignInputs& in) {
+  DesignOutcome out;
+  if (std::string bad = checkInputs(in); !bad.empty()) {
+    out.status = DesignStatus::kBadInput;
+    out.message = std::move(bad);
+    return out;
+  }
+  const core::EffectivenessMatrix b = core::buildEffectiveness(in.layout);
+  core::ThrusterVector inv_sqrt_w = core::ThrusterVector::Ones();
+  for (int j = 0; j < in.layout.count; ++j) {
+    inv_sqrt_w(j) = 1.0 / std::sqrt(in.allocation_weights(j));
+  }
+  core::PseudoInverse pinv = core::PseudoInverse::Zero();
+  const int rank =
+      core::weightedPseudoInverse(b, inv_sqrt_w, core::firstThrustersMask(in.layout.count), pinv);
+  if (rank < core::kDof) {
+    out.status = DesignStatus::kBadInput;
+    out.message = "thrusters: the effectiveness matrix has rank " + std::to_string(rank) + " < 6";
+    return out;
+  }
+
+  const DesignRules& r = in.rules;
+  double cap = r.max_crossover_rad_s;
+  std::string cap_reason = "static-thruster maximum " + fmt(r.max_crossover_rad_s) +
+                           " rad/s (the paper's K_P = 0.1·220 on the normalised plant)";
+  if (in.lag_s > 0.0 && r.max_lag_product / in.lag_s < cap) {
+    cap = r.max_lag_product / in.lag_s;
+    cap_reason = "ω_c·T ≤ " + fmt(r.max_lag_product) + " with T = " + fmt(in.lag_s) + " s";
+  }
+
+  std::vector<Limitation> limitations;
+  std::vector<Failure> last_failures;
+  double last_rejected_rad_s = 0.0;
+  for (int k = 0;; ++k) {
+    const double omega_c = cap * (1.0 - r.crossover_step * static_cast<double>(k));
+    if (omega_c < r.min_crossover_rad_s) {
+      break;
+    }
+    Candidate c = evaluate(in, pinv, omega_c);
+    if (c.failures.empty()) {
+      if (!last_failures.empty() && last_rejected_rad_s < cap) {
+        limitations.push_back({last_rejected_rad_s, summarise(last_failures) + " (last candidate rejected)"});
+      }
+      c.design.omega_c_cap_rad_s = cap;
+      c.design.cap_reason = cap_reason;
+      c.design.limitations = limitations;
+      out.status = DesignStatus::kOk;
+      out.design = std::move(c.design);
+      return out;
+    }
+    if (k == 0) {
+      limitations.push_back({omega_c, summarise(c.failures)});
+    }
+    last_failures = std::move(c.failures);
+    last_rejected_rad_s = omega_c;
+  }
+  std::ostringstream msg;
+  msg << "no safe design: ";
+  if (last_failures.empty()) {
+    msg << "the crossover cap " << fmt(cap) << " rad/s (" << cap_reason << ") is below the floor "
+        << fmt(r.min_crossover_rad_s) << " rad/s";
+  } else {
+    msg << "every crossover from " << fmt(cap) << " rad/s (" << cap_reason << ") down to the floor "
+        << fmt(r.min_crossover_rad_s) << " rad/s breaks a rule; at " << fmt(last_rejected_rad_s)
+        << " rad/s: " << summarise(last_failures);
+  }
+  out.status = DesignStatus::kNoSafeDesign;
+  out.message = msg.str();
+  return out;
+}
+
+}  // namespace auv::tune
