@@ -14,7 +14,13 @@ foreach(tool_src IN LISTS AUV_SIM_TOOLS)
   target_link_libraries(${tool_name} PRIVATE auv_sim_models auv_warnings CLI11::CLI11)
 endforeach()
 
+# auv_tune (gain design, docs/gain-design.md): its library sim_host/tune and the config loaders it reads the
+# thruster and scenario files with.
+add_subdirectory(tune)
+target_link_libraries(auv_tune PRIVATE auv_tune_lib auv_config)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/offline/CMakeLists.txt)
   add_subdirectory(offline)
 endif()
 add_subdirectory(can)  # auv_sim: the plant on SocketCAN (after offline/: it reuses auv_offline_lib)
+add_subdirectory(campaign)  # auv_campaign: Monte-Carlo over plant mismatch (docs/campaign.md)
