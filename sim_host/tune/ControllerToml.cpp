@@ -95,8 +95,8 @@ void writeHeader(std::ostringstream& o, const GainDesign& d, const DesignInputs&
     << "#   3. ω_I = " << num(in.rules.integral_ratio) << "·ω_c → F = ω_I·Kv/(1 + N_h/4) = " << num(p.f_gain)
     << ", G = F·73/545 = " << num(p.g_gain) << ";\n#      with the rounded F, ω_I = F·"
     << num(integralFactor(d.hidden_units)) << "/Kv = " << num(d.omega_i_rad_s)
-    << " rad/s (1/ω_I = " << num(1.0 / d.omega_i_rad_s) << " s ≥ 5/ω_c = " << num(5.0 / d.omega_c_nn_rad_s)
-    << " s, rule 4).\n"
+    << " rad/s;\n#      ω_I/ω_c = " << num(d.omega_i_rad_s / d.omega_c_nn_rad_s)
+    << " at the NN crossover (rule 4: ≤ 0.2, i.e. adaptation 1/ω_I ≥ 5/ω_c; F is rounded to 3 digits).\n"
     << "#   4. Kv = 220 /s (paper); K_P from |L(jω_c)| = 1: S/M = " << num(d.s_over_m)
     << ", K_P = (S/M)·Kv = " << num(d.k_p_rad_s) << " rad/s.\n"
     << "#   5. Loop with the rounded values, L(s) = K_P(1 + ω_I/s)(s + Λ)/(s²(1 + sT))·e^(−s·dt)\n"
@@ -167,9 +167,10 @@ std::string controllerToml(const GainDesign& d, const DesignInputs& in, const De
     << "z_bound = " << num(p.z_bound)
     << "   # Z_B: enters only through Kz·Z_B = 1 (docs/nn-controller.md §4)\n"
     << "weight_norm_limit = " << num(p.weight_norm_limit)
-    << "   # off: the e-modification bounds the weights (NnParams.hpp)\n\n"
+    << "   # off: the e-modification bounds the weights (docs/nn-controller.md §6.3)\n\n"
     << "[input_scale]\n"
-    << "# The paper's file (core/nn/NnParams.hpp defaultNnInputScale): each block O(1) so the sigmoids do "
+    << "# The paper's file (firmware/core/nn/NnParams.hpp defaultNnInputScale): each block O(1) so the "
+       "sigmoids do "
        "not saturate;\n"
     << "# positions × 0.1 /m (tens of metres). Not part of the loop rule; for a pool-scale vehicle scale "
        "positions up.\n"
@@ -179,7 +180,8 @@ std::string controllerToml(const GainDesign& d, const DesignInputs& in, const De
     << "eta_dot    = " << list(p.input_scale, core::kNnBlockEtaDot, 6) << "   # η̇ [s/m, s/rad]\n"
     << "eta        = " << list(p.input_scale, core::kNnBlockEta, 6) << "   # η [1/m, 1/rad]\n\n"
     << "[init]\n"
-    << "# NnParams.hpp defaults: V̂(0) ±0.5 breaks the hidden-unit symmetry, Ŵ(0) = 0 starts bumpless, fixed "
+    << "# firmware/core/nn/NnParams.hpp defaults: V̂(0) ±0.5 breaks the hidden-unit symmetry, Ŵ(0) = 0 starts "
+       "bumpless, fixed "
        "seed.\n"
     << "v_range = " << num(p.init_v_range) << "\n"
     << "w_range = " << num(p.init_w_range) << "\n"
