@@ -2,6 +2,7 @@
 #include "sim_host/offline/PlantModel.hpp"
 
 #include "sim_host/plant/BlueRov2Heavy.hpp"
+#include "sim_host/plant/BlueRov2HeavyMismatch.hpp"
 #include "sim_host/plant/NpsAuvWrench.hpp"
 
 namespace auv::sim {
@@ -9,7 +10,8 @@ namespace {
 
 class NpsAuvPlant final : public PlantModel {
  public:
-  explicit NpsAuvPlant(NpsVariant variant) : model_(NpsAuvConfig{variant, true}) {}
+  NpsAuvPlant(NpsVariant variant, const PlantMismatch& mismatch)
+      : model_(NpsAuvConfig{variant, true}, mismatch) {}
   [[nodiscard]] const Matrix6& massMatrix() const override { return model_.massMatrix(); }
   [[nodiscard]] Vector6 nuDot(const Vector6& eta, const Vector6& nu, const Vector6& tau,
                               const CurrentSample& current) const override {
@@ -25,7 +27,8 @@ class NpsAuvPlant final : public PlantModel {
 
 class BlueRovPlant final : public PlantModel {
  public:
-  BlueRovPlant() : model_(BlueRov2HeavyParams{}) {}
+  explicit BlueRovPlant(const PlantMismatch& mismatch)
+      : model_(withMismatch(BlueRov2HeavyParams{}, mismatch)) {}
   [[nodiscard]] const Matrix6& massMatrix() const override { return model_.massMatrix(); }
   [[nodiscard]] Vector6 nuDot(const Vector6& eta, const Vector6& nu, const Vector6& tau,
                               const CurrentSample& current) const override {
@@ -41,11 +44,16 @@ class BlueRovPlant final : public PlantModel {
 
 }  // namespace
 
-std::unique_ptr<PlantModel> makeNpsAuvPlant(NpsVariant variant) {
-  return std::make_unique<NpsAuvPlant>(variant);
+std::unique_ptr<PlantModel> makeNpsAuvPlant(NpsVariant variant, const PlantMismatch& mismatch) {
+  return std::make_unique<NpsAuvPlant>(variant, mismatch);
 }
-std::unique_ptr<PlantModel> makeBlueRov2HeavyPlant() {
-  return std::make_unique<BlueRovPlant>();
+std::unique_ptr<PlantModel> makeBlueRov2HeavyPlant(const PlantMismatch& mismatch) {
+  return std::make_unique<BlueRovPlant>(mismatch);
+}
+std::unique_ptr<PlantModel> makePlant(VehicleKind vehicle, NpsVariant variant,
+                                      const PlantMismatch& mismatch) {
+  return vehicle == VehicleKind::kNpsAuv ? makeNpsAuvPlant(variant, mismatch)
+                                         : makeBlueRov2HeavyPlant(mismatch);
 }
 
 }  // namespace auv::sim

@@ -8,6 +8,7 @@
 
 #include "core/Types.hpp"
 #include "sim_host/plant/NpsAuvTypes.hpp"
+#include "sim_host/plant/PlantMismatch.hpp"
 
 namespace auv::sim {
 
@@ -38,9 +39,15 @@ class PlantModel {
   [[nodiscard]] virtual Vector6 etaDot(const Vector6& eta, const Vector6& nu) const = 0;
 };
 
-/// NPS AUV II wrench form (docs/nps-auv-model.md §7). `corrected` selects the variant.
-[[nodiscard]] std::unique_ptr<PlantModel> makeNpsAuvPlant(NpsVariant variant);
-/// BlueROV2 Heavy with von Benzon et al. 2022 parameters.
-[[nodiscard]] std::unique_ptr<PlantModel> makeBlueRov2HeavyPlant();
+/// NPS AUV II wrench form (docs/nps-auv-model.md §7). `corrected` selects the variant; `mismatch` (default:
+/// none, the nominal model) perturbs it (PlantMismatch.hpp, docs/campaign.md §2).
+[[nodiscard]] std::unique_ptr<PlantModel> makeNpsAuvPlant(NpsVariant variant,
+                                                          const PlantMismatch& mismatch = {});
+/// BlueROV2 Heavy with von Benzon et al. 2022 parameters, perturbed by `mismatch`
+/// (BlueRov2HeavyMismatch.hpp).
+[[nodiscard]] std::unique_ptr<PlantModel> makeBlueRov2HeavyPlant(const PlantMismatch& mismatch = {});
+/// Either vehicle (`variant` for the NPS AUV only).
+[[nodiscard]] std::unique_ptr<PlantModel> makePlant(VehicleKind vehicle, NpsVariant variant,
+                                                    const PlantMismatch& mismatch = {});
 
 }  // namespace auv::sim

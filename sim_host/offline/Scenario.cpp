@@ -198,6 +198,29 @@ constexpr std::array<Param<Scenario>, 3> kEscFaultRows{{
         "error_count rising every report)"),
 }};
 
+using Pm = PlantMismatch;
+// Ranges: wide enough for any campaign spread (docs/campaign.md §2 draws ±25 %), narrow enough that a typo
+// (a percentage for a factor, centimetres for metres) is refused.
+constexpr NumberCheck kScaleRange = NumberCheck::closed(0.25, 4.0);
+constexpr NumberCheck kThrustGainRange = NumberCheck::closed(0.0, 2.0);
+
+constexpr std::array<Param<Pm>, 7> kMismatchRows{{
+    config::number<&Pm::mass_scale>("mass_scale", Presence::kOptional, kScaleRange, "-",
+                                    "rigid-body mass factor (weight and buoyancy follow: still trimmed)"),
+    config::numbers<&Pm::inertia_scale>("inertia_scale", Presence::kOptional, kScaleRange, "- (Ix, Iy, Iz)",
+                                        "moment-of-inertia factors"),
+    config::number<&Pm::added_mass_scale>("added_mass_scale", Presence::kOptional, kScaleRange, "-",
+                                          "factor on every added-mass term"),
+    config::number<&Pm::damping_scale>("damping_scale", Presence::kOptional, kScaleRange, "-",
+                                       "factor on every velocity-dependent hydrodynamic load"),
+    config::number<&Pm::xg_offset_m>("xg_offset_m", Presence::kOptional, NumberCheck::closed(-0.5, 0.5), "m",
+                                     "CG moved forward"),
+    config::number<&Pm::yg_offset_m>("yg_offset_m", Presence::kOptional, NumberCheck::closed(-0.5, 0.5), "m",
+                                     "CG moved to starboard"),
+    config::number<&Pm::zg_scale>("zg_scale", Presence::kOptional, NumberCheck::closed(0.0, 3.0), "-",
+                                  "factor on the vertical CG-CB distance (roll/pitch restoring)"),
+}};
+
 constexpr std::array<Param<Scenario>, 2> kOperatorRows{{
     config::boolean<&Scenario::operator_enabled>(
         "enabled", Presence::kOptional, "the simulator sends EStopArm Disarm at tick 0 and Arm at arm_at_s"),
@@ -293,6 +316,11 @@ config::Loaded<Scenario> loadScenario(const std::string& path) {
     }
     f->finish();
   }
+  // [mismatch] is read now; its thrust_gain (one entry per plant thruster) once the thruster file is loaded.
+  std::optional<TomlReader> mismatch = root.table("mismatch", Presence::kOptional);
+  if (mismatch) {
+    config::readParams<Pm>(*mismatch, kMismatchRows, sc.mismatch);
+  }
   std::string arm_line = " (the default)";
   if (std::optional<TomlReader> op = root.table("operator", Presence::kOptional)) {
     if (op->has("arm_at_s")) {
@@ -328,6 +356,16 @@ config::Loaded<Scenario> loadScenario(const std::string& path) {
     errors.push_back(
         {path, "esc_fault.thruster",
          "the plant has only " + std::to_string(sc.plant_thrusters.layout.count) + " thrusters"});
+  }
+  if (mismatch) {
+    if (!plant_thrusters_ok) {
+      mismatch->ignore("thrust_gain");  // its length cannot be checked without the thruster file
+    } else {
+      static_cast<void>(mismatch->readNumbers("thrust_gain", sc.thrust_gain.data(),
+                                              sc.plant_thrusters.layout.count, Presence::kOptional,
+                                              kThrustGainRange));
+    }
+    mismatch->finish();
   }
   if (firmware_ok && sc.duration_s > 0.0) {
     // The Arm frame must come after the supervisor left boot (boot_fresh_samples consecutive fresh samples,

@@ -11,7 +11,9 @@
 // the firmware's thruster counts equal, and operator.arm_at_s (default 0.05 s) ≥ (boot_fresh_samples +
 // 1)/rate_hz of the firmware file (after boot) and < duration_s. [esc_fault]: from at_s on that thruster
 // produces no thrust and its ESC reports the fault in EscFeedback (sent at once and then every 10 ticks). The
-// control period is the firmware file's (docs/configuration.md §3).
+// control period is the firmware file's (docs/configuration.md §3). [mismatch] (optional, docs/campaign.md
+// §2): the plant's mass, inertia, added mass, damping, CG and per-thruster thrust gain differ from nominal;
+// thrust_gain has exactly one entry per plant thruster.
 #pragma once
 
 #include <string>
@@ -26,6 +28,7 @@
 #include "sim_host/env/SensorNoise.hpp"
 #include "sim_host/offline/PlantEnvelope.hpp"
 #include "sim_host/offline/PlantModel.hpp"
+#include "sim_host/plant/PlantMismatch.hpp"
 #include "sim_host/thruster/ThrusterModel.hpp"
 
 namespace auv::sim {
@@ -69,6 +72,12 @@ struct Scenario {
   int esc_fault_thruster = -1;    //!< thruster that fails at esc_fault_at_s; −1 = none
   double esc_fault_at_s = 0.0;    //!< [s]
   bool esc_fault_silent = false;  //!< DroneCAN: the failed ESC stops reporting (else its error_count rises)
+
+  /// [mismatch]: the simulated plant differs from the nominal model (identity by default; the controllers
+  /// and the computed-torque model always use the nominal one). docs/campaign.md §2.
+  PlantMismatch mismatch{};
+  /// [mismatch] thrust_gain: thruster i gives thrust_gain[i] times its curve's thrust (1 beyond the count).
+  core::ThrusterVector thrust_gain = core::ThrusterVector::Ones();
 
   bool operator_enabled = true;  //!< the simulator plays the operator console (EStopArm Disarm, then Arm)
   double arm_at_s = 0.05;        //!< time of the Arm frame [s]

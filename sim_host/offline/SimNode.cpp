@@ -23,7 +23,10 @@ constexpr float kEscTemperature_K = 293.15F;
 }  // namespace
 
 SimNode::SimNode(const Scenario& scenario, const PlantModel& plant, hal::CanPort& port)
-    : plant_(&plant),
+    : perturbed_(scenario.mismatch.isIdentity()
+                     ? nullptr
+                     : makePlant(scenario.vehicle, scenario.variant, scenario.mismatch)),
+      plant_(perturbed_ ? perturbed_.get() : &plant),
       port_(&port),
       dt_s_(scenario.dt()),
       substeps_(scenario.plant_substeps),
@@ -45,7 +48,7 @@ SimNode::SimNode(const Scenario& scenario, const PlantModel& plant, hal::CanPort
     esc_fault_silent_ = scenario.esc_fault_silent;
   }
   bank_.init(scenario.plant_thrusters.layout, scenario.thruster_dynamics, scenario.thruster_time_constant_s,
-             scenario.command_timeout_s);
+             scenario.command_timeout_s, scenario.thrust_gain);
   ocean_.init(scenario.current);
   noise_.init(scenario.noise, dt_s_);
   const SensorNoiseParams& n = scenario.noise;

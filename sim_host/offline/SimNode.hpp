@@ -29,6 +29,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 
 #include "app/EscProtocolConfig.hpp"
@@ -74,7 +75,10 @@ class SimNode {
   /// RawCommand (a frame route).
   static constexpr std::size_t kRxRoutes = 3U;
 
-  /// The plant model and the port must outlive the node. The scenario is read here only.
+  /// The plant model and the port must outlive the node. The scenario is read here only. `plant` is the
+  /// nominal model (the one the computed-torque law is given); when the scenario's [mismatch] is not the
+  /// identity the node builds and integrates its own perturbed plant instead (docs/campaign.md §2), with
+  /// the scenario's per-thruster thrust gains in the ESC models.
   SimNode(const Scenario& scenario, const PlantModel& plant, hal::CanPort& port);
 
   /// Operator frame of tick k (if any), EscFeedback (every kEscFeedbackEvery ticks), then sample the
@@ -143,7 +147,8 @@ class SimNode {
   void applyRawCommand(const protocol::dronecan::RawCommandMsg& msg, std::uint64_t tick);
   void sendEscStatus(std::uint64_t tick);
 
-  const PlantModel* plant_;
+  std::unique_ptr<PlantModel> perturbed_;  //!< the plant with the scenario's mismatch (null: nominal)
+  const PlantModel* plant_;                //!< the plant integrated: the caller's or perturbed_
   hal::CanPort* port_;
   double dt_s_;
   int substeps_;

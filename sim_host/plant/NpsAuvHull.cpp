@@ -30,23 +30,36 @@ namespace np = npsauv;
 
 }  // namespace
 
-NpsAuvHull::NpsAuvHull(const NpsAuvConfig& config) : config_(config) {
-  // Prime scaling, as coded: r_k = (1/2)·ρ·L^k, mass = W/g, m' = mass/r3.
+NpsAuvHull::NpsAuvHull(const NpsAuvConfig& config, const PlantMismatch& mismatch)
+    : config_(config), damping_scale_(mismatch.damping_scale) {
+  // Prime scaling, as coded: r_k = (1/2)·ρ·L^k, mass = W/g, m' = mass/r3. A mismatch scales the mass; the
+  // vehicle stays trimmed neutrally buoyant (W and B scale with it), docs/campaign.md §2.
   const Scalar half_rho = 0.5 * np::kRho_kgpm3;
-  scaling_.mass_kg = np::kWeight_N / np::kGravity_mps2;
+  scaling_.mass_kg = np::kWeight_N / np::kGravity_mps2 * mismatch.mass_scale;
   scaling_.r2 = half_rho * std::pow(np::kLength_m, 2.0);
   scaling_.r3 = half_rho * std::pow(np::kLength_m, 3.0);
   scaling_.r4 = half_rho * std::pow(np::kLength_m, 4.0);
   scaling_.r5 = half_rho * std::pow(np::kLength_m, 5.0);
   scaling_.m_prime = scaling_.mass_kg / scaling_.r3;
+  props_.ix_kgm2 = np::kIx_kgm2 * mismatch.inertia_scale[0];
+  props_.iy_kgm2 = np::kIy_kgm2 * mismatch.inertia_scale[1];
+  props_.iz_kgm2 = np::kIz_kgm2 * mismatch.inertia_scale[2];
+  props_.ixy_kgm2 = np::kIxy_kgm2;
+  props_.iyz_kgm2 = np::kIyz_kgm2;
+  props_.ixz_kgm2 = np::kIxz_kgm2;
+  props_.xg_m = np::kXg_m + mismatch.xg_offset_m;
+  props_.yg_m = np::kYg_m + mismatch.yg_offset_m;
+  props_.zg_m = np::kZb_m + mismatch.zg_scale * (np::kZg_m - np::kZb_m);  // BG_z scaled (z_B = 0: exact)
+  props_.weight_n = np::kWeight_N * mismatch.mass_scale;
+  props_.buoyancy_n = np::kBuoyancy_N * mismatch.mass_scale;
 
   // M = MRB + MA (docs/nps-auv-model.md §4). I_g is used as the CO inertia (no parallel-axis term), as coded.
   const Scalar mass = scaling_.mass_kg;
   core::Matrix3 inertia;
-  inertia << np::kIx_kgm2, -np::kIxy_kgm2, -np::kIxz_kgm2,  //
-      -np::kIxy_kgm2, np::kIy_kgm2, -np::kIyz_kgm2,         //
-      -np::kIxz_kgm2, -np::kIyz_kgm2, np::kIz_kgm2;
-  const Vector3 r_bg(np::kXg_m, np::kYg_m, np::kZg_m);
+  inertia << props_.ix_kgm2, -props_.ixy_kgm2, -props_.ixz_kgm2,  //
+      -props_.ixy_kgm2, props_.iy_kgm2, -props_.iyz_kgm2,         //
+      -props_.ixz_kgm2, -props_.iyz_kgm2, props_.iz_kgm2;
+  const Vector3 r_bg(props_.xg_m, props_.yg_m, props_.zg_m);
   const core::Matrix3 s_bg = skew(r_bg);
   Matrix6 m_rb = Matrix6::Zero();
   m_rb.topLeftCorner<3, 3>() = mass * core::Matrix3::Identity();
@@ -75,7 +88,8 @@ NpsAuvHull::NpsAuvHull(const NpsAuvConfig& config) : config_(config) {
   Matrix6 m_a;
   for (int i = 0; i < core::kDof; ++i) {
     for (int j = 0; j < core::kDof; ++j) {
-      m_a(i, j) = ((scaling_.r3 * t_diag[i]) * (-a(i, j))) * t_diag[j];  // (r3·Tinv)·MA·Tinv, MA = −A
+      // (r3·Tinv)·MA·Tinv, MA = −A; then the mismatch's added-mass factor
+      m_a(i, j) = ((scaling_.r3 * t_diag[i]) * (-a(i, j))) * t_diag[j] * mismatch.added_mass_scale;
     }
   }
   mass_ = m_rb + m_a;
@@ -120,58 +134,63 @@ Vector6 NpsAuvHull::hydrodynamic(const Vector6& nu_r) const {
   const Scalar m = scaling_.m_prime;
   const Scalar mass = scaling_.mass_kg;
   constexpr Scalar L = np::kLength_m;
-  constexpr Scalar xG = np::kXg_m;
-  constexpr Scalar yG = np::kYg_m;
-  constexpr Scalar zG = np::kZg_m;
-  constexpr Scalar Ix = np::kIx_kgm2;
-  constexpr Scalar Iy = np::kIy_kgm2;
-  constexpr Scalar Iz = np::kIz_kgm2;
-  constexpr Scalar Ixy = np::kIxy_kgm2;
-  constexpr Scalar Iyz = np::kIyz_kgm2;
-  constexpr Scalar Ixz = np::kIxz_kgm2;
+  const Scalar xG = props_.xg_m;
+  const Scalar yG = props_.yg_m;
+  const Scalar zG = props_.zg_m;
+  const Scalar Ix = props_.ix_kgm2;
+  const Scalar Iy = props_.iy_kgm2;
+  const Scalar Iz = props_.iz_kgm2;
+  const Scalar Ixy = props_.ixy_kgm2;
+  const Scalar Iyz = props_.iyz_kgm2;
+  const Scalar Ixz = props_.ixz_kgm2;
+  // Every hydrodynamic derivative below is scaled by the mismatch's damping factor kd (1 nominal: each
+  // product unchanged bit for bit); the rigid-body terms (m, I, r_g) are not (docs/campaign.md §2).
+  const Scalar kd = damping_scale_;
   const bool corrected = config_.variant == NpsVariant::kCorrected;
 
-  const Scalar x_h = r2 * (np::kXvv * sq(v_r) + np::kXww * sq(w_r)) +
-                     r3 * ((m + np::kXvr) * v_r * r + (np::kXwq - m) * w_r * q + np::kXvp * v_r * p) +
-                     r4 * ((m * xG / L + np::kXqq) * sq(q) + (m * xG / L + np::kXrr) * sq(r) -
-                           m * yG / L * p * q + (np::kXpr - m * zG / L) * p * r + np::kXpp * sq(p));
+  const Scalar x_h =
+      r2 * (kd * np::kXvv * sq(v_r) + kd * np::kXww * sq(w_r)) +
+      r3 * ((m + kd * np::kXvr) * v_r * r + (kd * np::kXwq - m) * w_r * q + kd * np::kXvp * v_r * p) +
+      r4 * ((m * xG / L + kd * np::kXqq) * sq(q) + (m * xG / L + kd * np::kXrr) * sq(r) - m * yG / L * p * q +
+            (kd * np::kXpr - m * zG / L) * p * r + kd * np::kXpp * sq(p));
 
-  const Scalar y_h = r2 * (np::kYv * u_r * v_r + np::kYvw * v_r * w_r) +
-                     r3 * (np::kYp * u_r * p + np::kYr * u_r * r + np::kYvq * v_r * q + np::kYwp * w_r * p +
-                           np::kYwr * w_r * r) +
-                     r4 * (np::kYpq * p * q + np::kYqr * q * r) -
+  const Scalar y_h = r2 * (kd * np::kYv * u_r * v_r + kd * np::kYvw * v_r * w_r) +
+                     r3 * (kd * np::kYp * u_r * p + kd * np::kYr * u_r * r + kd * np::kYvq * v_r * q +
+                           kd * np::kYwp * w_r * p + kd * np::kYwr * w_r * r) +
+                     r4 * (kd * np::kYpq * p * q + kd * np::kYqr * q * r) -
                      mass * (u_r * r - w_r * p + xG * p * q - yG * (sq(p) + sq(r)) + zG * q * r);
 
   // Heave rigid-body term. MSS-now (2024 rewrite, 84819e0a) adds it with '+'; Fossen's heave equation
   // m[ẇ − uq + vp − zG(p²+q²) + xG(pr − q̇) + yG(qr + ṗ)] = Z puts it on the RHS with '−' (GNC-1994 and
   // MSS-legacy have '−'). docs/nps-auv-model.md §6 item 1.
-  const Scalar z_hydro = r2 * (np::kZw * w_r * u_r + np::kZvv * sq(v_r)) +
-                         r3 * (np::kZq * u_r * q + np::kZvp * v_r * p + np::kZvr * v_r * r) +
-                         r4 * (np::kZpp * sq(p) + np::kZpr * p * r + np::kZrr * sq(r));
+  const Scalar z_hydro = r2 * (kd * np::kZw * w_r * u_r + kd * np::kZvv * sq(v_r)) +
+                         r3 * (kd * np::kZq * u_r * q + kd * np::kZvp * v_r * p + kd * np::kZvr * v_r * r) +
+                         r4 * (kd * np::kZpp * sq(p) + kd * np::kZpr * p * r + kd * np::kZrr * sq(r));
   const Scalar z_rigid = mass * (v_r * p - u_r * q + xG * p * r + yG * q * r - zG * (sq(p) + sq(q)));
   const Scalar z_h = corrected ? z_hydro - z_rigid : z_hydro + z_rigid;
 
-  const Scalar k_h = r3 * (np::kKv * u_r * v_r + np::kKvw * v_r * w_r) +
-                     r4 * (np::kKp * u_r * p + np::kKr * u_r * r + np::kKvq * v_r * q + np::kKwp * w_r * p +
-                           np::kKwr * w_r * r) +
-                     r5 * (np::kKpq * p * q + np::kKqr * q * r) + (Iy - Iz) * q * r - Ixy * p * r -
+  const Scalar k_h = r3 * (kd * np::kKv * u_r * v_r + kd * np::kKvw * v_r * w_r) +
+                     r4 * (kd * np::kKp * u_r * p + kd * np::kKr * u_r * r + kd * np::kKvq * v_r * q +
+                           kd * np::kKwp * w_r * p + kd * np::kKwr * w_r * r) +
+                     r5 * (kd * np::kKpq * p * q + kd * np::kKqr * q * r) + (Iy - Iz) * q * r - Ixy * p * r -
                      (sq(r) - sq(q)) * Iyz + Ixz * p * q -
                      mass * (yG * (v_r * p - u_r * q) - zG * (u_r * r - w_r * p));
 
   // Pitch gyroscopic term. −(ω × I_g ω)_y = +(Iz − Ix)·p·r on the RHS; MSS-now codes '−(Iz−Ix) p r'
   // (same 2024 transcription slip; GNC-1994/legacy have '+'). docs/nps-auv-model.md §6 item 2.
   const Scalar gyro_sign = corrected ? 1.0 : -1.0;
-  const Scalar m_h = r3 * (np::kMuw * u_r * w_r + np::kMvv * sq(v_r)) +
-                     r4 * (np::kMuq * u_r * q + np::kMvp * v_r * p + np::kMvr * v_r * r) +
-                     r5 * (np::kMpp * sq(p) + np::kMpr * p * r + np::kMrr * sq(r)) +
+  const Scalar m_h = r3 * (kd * np::kMuw * u_r * w_r + kd * np::kMvv * sq(v_r)) +
+                     r4 * (kd * np::kMuq * u_r * q + kd * np::kMvp * v_r * p + kd * np::kMvr * v_r * r) +
+                     r5 * (kd * np::kMpp * sq(p) + kd * np::kMpr * p * r + kd * np::kMrr * sq(r)) +
                      gyro_sign * (Iz - Ix) * p * r + Ixy * q * r - Iyz * p * q - (sq(p) - sq(r)) * Ixz +
                      mass * (xG * (v_r * p - u_r * q) - zG * (w_r * q - v_r * r));
 
-  const Scalar n_h = r3 * (np::kNv * u_r * v_r + np::kNvw * v_r * w_r) +
-                     r4 * (np::kNp * u_r * p + np::kNr * u_r * r + np::kNvq * v_r * q + np::kNwp * w_r * p +
-                           np::kNwr * w_r * r) +
-                     r5 * (np::kNpq * p * q + np::kNqr * q * r) + (Ix - Iy) * p * q + (sq(p) - sq(q)) * Ixy +
-                     Iyz * p * r - Ixz * q * r - mass * (xG * (u_r * r - w_r * p) - yG * (w_r * q - v_r * r));
+  const Scalar n_h = r3 * (kd * np::kNv * u_r * v_r + kd * np::kNvw * v_r * w_r) +
+                     r4 * (kd * np::kNp * u_r * p + kd * np::kNr * u_r * r + kd * np::kNvq * v_r * q +
+                           kd * np::kNwp * w_r * p + kd * np::kNwr * w_r * r) +
+                     r5 * (kd * np::kNpq * p * q + kd * np::kNqr * q * r) + (Ix - Iy) * p * q +
+                     (sq(p) - sq(q)) * Ixy + Iyz * p * r - Ixz * q * r -
+                     mass * (xG * (u_r * r - w_r * p) - yG * (w_r * q - v_r * r));
 
   Vector6 out;
   out << x_h, y_h, z_h, k_h, m_h, n_h;
@@ -202,7 +221,8 @@ Vector6 NpsAuvHull::crossflow(const Vector6& nu_r) const {
       x_l = x_last;
     }
     const Scalar ucf = std::sqrt(sq(v_r + x_l * r) + sq(w_r - x_l * q)) + np::kEpsDrag;
-    const Scalar drag = np::kCdy * np::kHx_m * sq(v_r + x_l * r) + np::kCdz * np::kBx_m * sq(w_r - x_l * q);
+    const Scalar drag = damping_scale_ * np::kCdy * np::kHx_m * sq(v_r + x_l * r) +
+                        damping_scale_ * np::kCdz * np::kBx_m * sq(w_r - x_l * q);
     cy = cy + dxL * drag * (v_r + x_l * r) / ucf;
     cz = cz + dxL * drag * (w_r - x_l * q) / ucf;
     if (consistent_pitch) {
@@ -220,17 +240,17 @@ Vector6 NpsAuvHull::crossflow(const Vector6& nu_r) const {
   return out;
 }
 
-Vector6 NpsAuvHull::hydrostatic(Scalar roll_rad, Scalar pitch_rad) {
+Vector6 NpsAuvHull::hydrostatic(Scalar roll_rad, Scalar pitch_rad) const {
   // −gvect(W, B, θ, φ, r_bg, r_bb) (MSS gvect.m, Fossen 2021 eq. 4.6).
-  constexpr Scalar W = np::kWeight_N;
-  constexpr Scalar B = np::kBuoyancy_N;
+  const Scalar W = props_.weight_n;
+  const Scalar B = props_.buoyancy_n;
   const Scalar sth = std::sin(pitch_rad);
   const Scalar cth = std::cos(pitch_rad);
   const Scalar sphi = std::sin(roll_rad);
   const Scalar cphi = std::cos(roll_rad);
-  const Scalar wx = np::kXg_m * W - np::kXb_m * B;  // [N m]
-  const Scalar wy = np::kYg_m * W - np::kYb_m * B;  // [N m]
-  const Scalar wz = np::kZg_m * W - np::kZb_m * B;  // [N m] zG·W = 3257.4
+  const Scalar wx = props_.xg_m * W - np::kXb_m * B;  // [N m]
+  const Scalar wy = props_.yg_m * W - np::kYb_m * B;  // [N m]
+  const Scalar wz = props_.zg_m * W - np::kZb_m * B;  // [N m] zG·W = 3257.4 nominal
   Vector6 g;
   g << (W - B) * sth,                      //
       -(W - B) * cth * sphi,               //

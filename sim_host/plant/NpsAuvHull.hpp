@@ -6,6 +6,7 @@
 
 #include "core/Types.hpp"
 #include "sim_host/plant/NpsAuvTypes.hpp"
+#include "sim_host/plant/PlantMismatch.hpp"
 
 namespace auv::sim {
 
@@ -39,12 +40,25 @@ class NpsAuvHull {
     Vector6 nu_c_dot;      //!< [m/s², rad/s²] Dnu_c = [v_c·r, −u_c·r, 0, 0, 0, 0]
   };
 
-  explicit NpsAuvHull(const NpsAuvConfig& config);
+  /// The mass properties the hull uses: the constants of NpsAuvParameters.hpp with a PlantMismatch applied
+  /// (docs/campaign.md §2). [kg, kg m², m, N]
+  struct MassProperties {
+    Scalar ix_kgm2{}, iy_kgm2{}, iz_kgm2{};     //!< [kg m²] I_x, I_y, I_z
+    Scalar ixy_kgm2{}, iyz_kgm2{}, ixz_kgm2{};  //!< [kg m²] products of inertia (nominal)
+    Scalar xg_m{}, yg_m{}, zg_m{};              //!< [m] CG w.r.t. CO
+    Scalar weight_n{}, buoyancy_n{};            //!< [N] W, B
+  };
+
+  /// `mismatch` (default: none) perturbs mass, inertia, added mass, damping and CG once, here.
+  explicit NpsAuvHull(const NpsAuvConfig& config, const PlantMismatch& mismatch = {});
 
   [[nodiscard]] const Matrix6& massMatrix() const { return mass_; }
   [[nodiscard]] const Matrix6& massMatrixInverse() const { return mass_inverse_; }
   [[nodiscard]] const Scaling& scaling() const { return scaling_; }
   [[nodiscard]] const NpsAuvConfig& config() const { return config_; }
+  [[nodiscard]] const MassProperties& massProperties() const { return props_; }
+  /// The PlantMismatch damping factor (1 nominal): NpsAuvWrench scales its surge resistance by it too.
+  [[nodiscard]] Scalar dampingScale() const { return damping_scale_; }
 
   /// Hull terms for relative linear velocity and absolute angular rate nu_r = [u_r v_r w_r p q r]
   /// ([m/s], [rad/s]) and roll/pitch [rad]. O(1) (11 cross-flow stations).
@@ -60,10 +74,12 @@ class NpsAuvHull {
  private:
   [[nodiscard]] Vector6 hydrodynamic(const Vector6& nu_r) const;
   [[nodiscard]] Vector6 crossflow(const Vector6& nu_r) const;
-  [[nodiscard]] static Vector6 hydrostatic(Scalar roll_rad, Scalar pitch_rad);
+  [[nodiscard]] Vector6 hydrostatic(Scalar roll_rad, Scalar pitch_rad) const;
 
   NpsAuvConfig config_;
   Scaling scaling_;
+  MassProperties props_;
+  Scalar damping_scale_;
   Matrix6 mass_;
   Matrix6 mass_inverse_;
 };

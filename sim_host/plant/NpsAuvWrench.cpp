@@ -8,8 +8,9 @@
 
 namespace auv::sim {
 
-NpsAuvWrench::NpsAuvWrench(const NpsAuvConfig& config)
-    : hull_(config), resistance_coefficient_(hull_.scaling().r2 * npsauv::kCd0) {}
+NpsAuvWrench::NpsAuvWrench(const NpsAuvConfig& config, const PlantMismatch& mismatch)
+    : hull_(config, mismatch),
+      resistance_coefficient_(hull_.scaling().r2 * npsauv::kCd0 * hull_.dampingScale()) {}
 
 Scalar NpsAuvWrench::surgeResistance(Scalar u_r_mps) const {
   return -resistance_coefficient_ * u_r_mps * std::abs(u_r_mps);

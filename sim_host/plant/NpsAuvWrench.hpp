@@ -23,7 +23,8 @@ using State12 = Eigen::Matrix<Scalar, 12, 1>;
 
 class NpsAuvWrench {
  public:
-  explicit NpsAuvWrench(const NpsAuvConfig& config = {});
+  /// `mismatch` perturbs the hull (NpsAuvHull) and scales the surge resistance by its damping factor.
+  explicit NpsAuvWrench(const NpsAuvConfig& config = {}, const PlantMismatch& mismatch = {});
 
   /// Rigid-body + added mass M at CO (constant, symmetric positive definite). [kg, kg m, kg m²]
   [[nodiscard]] const Matrix6& massMatrix() const { return hull_.massMatrix(); }
@@ -43,7 +44,7 @@ class NpsAuvWrench {
   /// Surge resistance X_res(u_r) = −r2·Cd0·u_r·|u_r| [N].
   [[nodiscard]] Scalar surgeResistance(Scalar u_r_mps) const;
 
-  /// r2·Cd0 = 55.42508125 [N s²/m²].
+  /// r2·Cd0 = 55.42508125 [N s²/m²] (× the mismatch's damping factor).
   [[nodiscard]] Scalar surgeResistanceCoefficient() const { return resistance_coefficient_; }
 
   [[nodiscard]] const NpsAuvHull& hull() const { return hull_; }

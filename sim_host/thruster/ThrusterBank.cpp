@@ -7,12 +7,18 @@ namespace auv::sim {
 
 void ThrusterBank::init(const core::ThrusterLayout& layout, ThrusterDynamics dynamics, Scalar time_constant_s,
                         Scalar command_timeout_s) {
+  init(layout, dynamics, time_constant_s, command_timeout_s, core::ThrusterVector::Ones());
+}
+
+void ThrusterBank::init(const core::ThrusterLayout& layout, ThrusterDynamics dynamics, Scalar time_constant_s,
+                        Scalar command_timeout_s, const core::ThrusterVector& thrust_gain) {
   std::array<ThrusterModelParams, core::kMaxThrusters> params{};
   for (std::size_t i = 0; i < params.size(); ++i) {
     params[i].thruster = layout.thrusters[i];
     params[i].dynamics = dynamics;
     params[i].time_constant_s = time_constant_s;
     params[i].command_timeout_s = command_timeout_s;
+    params[i].thrust_gain = thrust_gain[static_cast<Eigen::Index>(i)];
   }
   init(params, layout.count);
 }

@@ -16,6 +16,9 @@ class ThrusterBank {
   /// [0, kMaxThrusters].
   void init(const core::ThrusterLayout& layout, ThrusterDynamics dynamics, Scalar time_constant_s,
             Scalar command_timeout_s);
+  /// Same, with thruster i giving thrust_gain[i] times its curve's thrust (ThrusterModelParams::thrust_gain).
+  void init(const core::ThrusterLayout& layout, ThrusterDynamics dynamics, Scalar time_constant_s,
+            Scalar command_timeout_s, const core::ThrusterVector& thrust_gain);
   /// Individual parameters; the first `count` entries are used.
   void init(const std::array<ThrusterModelParams, core::kMaxThrusters>& params, int count);
 

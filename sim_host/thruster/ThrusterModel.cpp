@@ -132,8 +132,8 @@ Scalar ThrusterModel::step(Scalar now_s, Scalar dt_s) {
       first_order_state_n_ = target_n;
       break;
   }
-  thrust_n_ =
-      std::clamp(unclampedOutput(), core::minThrust(params_.thruster), core::maxThrust(params_.thruster));
+  thrust_n_ = params_.thrust_gain * std::clamp(unclampedOutput(), core::minThrust(params_.thruster),
+                                               core::maxThrust(params_.thruster));
   return thrust_n_;
 }
 

@@ -32,6 +32,10 @@ struct ThrusterModelParams {
   /// ESC failsafe [s]: target thrust is zero when now − t_last_command > this; ≤ 0 disables the timeout.
   /// Default: a placeholder of 100 control periods at 1 kHz; set it from the vehicle config.
   Scalar command_timeout_s = 0.1;
+  /// The thrust this unit really gives, as a share of the curve's (a worn propeller, a weak motor; the
+  /// campaign's per-thruster draw, docs/campaign.md §2) [-]. Applied to the output after the curve's clamp;
+  /// 1 is the curve itself, bit for bit.
+  Scalar thrust_gain = 1.0;
 };
 
 class ThrusterModel {
