@@ -107,6 +107,13 @@ constexpr std::array<Param<P>, 5> kInputScale{{
         "eta", Presence::kOptional, NumberCheck::nonNegative(), "1/m, 1/rad", "scale of η"),
 }};
 
+constexpr std::array<Param<P>, 2> kMeasurementFilter{{
+    numbers<&P::filter_eta_cutoff_rad_s>("eta_cutoff_rad_s", Presence::kOptional, NumberCheck::nonNegative(),
+                                         "rad/s", "low-pass cutoff ω_f per state of η; 0 = off"),
+    numbers<&P::filter_nu_cutoff_rad_s>("nu_cutoff_rad_s", Presence::kOptional, NumberCheck::nonNegative(),
+                                        "rad/s", "low-pass cutoff ω_f per state of ν; 0 = off"),
+}};
+
 // TOML integers are signed 64-bit, so seeds ≥ 2^63 cannot be written; [0, 2^63 − 1] is the range.
 constexpr std::array<Param<P>, 3> kInit{{
     number<&P::init_v_range>("v_range", Presence::kRequired, NumberCheck::nonNegative(), "-",
@@ -124,13 +131,17 @@ struct SectionOf {
   std::string_view doc;
 };
 
-constexpr std::array<SectionOf, 5> kSections{{
+constexpr std::array<SectionOf, 6> kSections{{
     {"gains", Presence::kRequired, kGains, ""},
     {"tuning", Presence::kRequired, kTuning, ""},
     {"robust", Presence::kRequired, kRobust, ""},
     {"input_scale", Presence::kOptional, kInputScale,
      "NN input scaling x_i ← s_i·x_i, per block of x (each block in the order x, y, z, φ, θ, ψ); a block "
      "left out keeps its default."},
+    {"measurement_filter", Presence::kOptional, kMeasurementFilter,
+     "First-order low-pass on the navigation solution before the law (core/MeasurementFilter.hpp), exact "
+     "discretisation at the loop period; roll and yaw are filtered across ±π. Costs atan(ω_c/ω_f) of phase "
+     "margin at the loop's crossover ω_c (docs/nn-controller.md §12). Left out: off."},
     {"init", Presence::kRequired, kInit,
      "In mode \"nn\", v_range = w_range = 0 is rejected: with zero V̂ and Ŵ every hidden unit gets the same "
      "update and they stay identical forever."},

@@ -7,6 +7,8 @@ bool ControlCore::init(const CoreParams& params, const Vector6& initial_eta, con
   params_ = params;
   reference_.init(params.reference, initial_eta);
   controller_.init(params.controller);
+  filter_.init(params.controller.filter_eta_cutoff_rad_s, params.controller.filter_nu_cutoff_rad_s,
+               params.controller.dt_s);
   ct_.init(params.controller.lambda, ct_model);
   output_ = CoreOutput{};
   adaptation_hold_ = false;
@@ -15,7 +17,8 @@ bool ControlCore::init(const CoreParams& params, const Vector6& initial_eta, con
   return law_ok && allocator_ok;
 }
 
-const CoreOutput& ControlCore::step(const Measurement& measurement, std::uint64_t tick) {
+const CoreOutput& ControlCore::step(const Measurement& raw, std::uint64_t tick) {
+  const Measurement& measurement = filter_.apply(raw);
   const bool computed_torque = params_.controller.mode == ControllerMode::kComputedTorque;
   // Reference → law.
   output_.tick = tick;

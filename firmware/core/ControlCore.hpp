@@ -1,5 +1,6 @@
 // ControlCore.hpp — the whole control core as one pure step over explicit structs (docs/architecture.md §5):
-//   measurement (decoded from the bus) → reference → law → thruster allocation → safe state → commands.
+//   measurement (decoded from the bus) → measurement filter (off unless configured) → reference → law →
+//   thruster allocation → safe state → commands.
 // The law is chosen by NnControllerParams::mode: the NN controller, its PD baseline (NnController) or
 // computed torque (ComputedTorqueLaw, with a vehicle model the simulator passes to init). This is the one
 // pipeline every law runs through. Shared unchanged by the firmware binary, the simulators and the tests.
@@ -11,6 +12,7 @@
 #include <cstdint>
 
 #include "core/Measurement.hpp"
+#include "core/MeasurementFilter.hpp"
 #include "core/Status.hpp"
 #include "core/Types.hpp"
 #include "core/allocation/ControlAllocator.hpp"
@@ -74,6 +76,7 @@ class ControlCore {
  private:
   CoreParams params_{};
   ReferenceGenerator reference_{};
+  MeasurementFilter filter_{};  //!< NnControllerParams::filter_*_cutoff_rad_s; off by default
   NnController controller_{};
   ComputedTorqueLaw ct_{};
   ControlAllocator allocator_{};

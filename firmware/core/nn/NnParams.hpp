@@ -106,6 +106,11 @@ struct NnControllerParams {
   /// under saturation the error they integrate is the actuator's, and the weights wind up (measured on the
   /// NPS AUV with current and navigation noise, config/scenarios/RESULTS.md). 0 = off (the paper literally).
   Scalar adaptation_hold_shortfall = 0.0;
+  /// Measurement low-pass before the law (ours; not in the paper; core/MeasurementFilter.hpp): cutoff ω_f
+  /// per state of η [rad/s], 0 = off (the default: the law sees the navigation solution as it is).
+  Vector6 filter_eta_cutoff_rad_s = Vector6::Zero();
+  /// The same for ν [rad/s], 0 = off.
+  Vector6 filter_nu_cutoff_rad_s = Vector6::Zero();
 };
 
 }  // namespace auv::core
