@@ -82,6 +82,11 @@ std::string metricsMarkdown(const Scenario& sc, const std::vector<NamedRun>& run
   }
   for (std::size_t k = 0; k < 6; ++k) {
     row(
+        std::string("RMS ηd − η̃ (vs navigation) ") + kDof[k],
+        [k](const RunMetrics& m) { return m.rms_nav[k]; }, "e3", true);
+  }
+  for (std::size_t k = 0; k < 6; ++k) {
+    row(
         std::string("max |e| ") + kDof[k], [k](const RunMetrics& m) { return m.max_abs[k]; }, "e3", true);
   }
   row(
@@ -89,8 +94,16 @@ std::string metricsMarkdown(const Scenario& sc, const std::vector<NamedRun>& run
   row(
       "max |τ_i| requested [N, N m]", [](const RunMetrics& m) { return m.max_abs_tau; }, "f1", true);
   row(
-      "time in saturation [%]", [](const RunMetrics& m) { return 100.0 * m.saturation_fraction; }, "f2",
+      "time at any allocation limit [%]", [](const RunMetrics& m) { return 100.0 * m.saturation_fraction; },
+      "f2", false);
+  row(
+      "time at a thrust limit [%]", [](const RunMetrics& m) { return 100.0 * m.thrust_limit_fraction; }, "f2",
       false);
+  row(
+      "time at a rate limit [%]", [](const RunMetrics& m) { return 100.0 * m.rate_limit_fraction; }, "f2",
+      false);
+  row(
+      "thrust rate RMS [N/s]", [](const RunMetrics& m) { return m.thrust_rate_rms_n_per_s; }, "f1", true);
   row(
       "‖Ŵ‖_F at end", [](const RunMetrics& m) { return m.w_norm_end; }, "f2", false);
   row(
@@ -125,20 +138,25 @@ std::string metricsMarkdown(const Scenario& sc, const std::vector<NamedRun>& run
       s += "]; the run was stopped there.\n\n";
     }
   }
-  s += "RMS of the error over the first and second half of the window (drift check), per DOF:\n\n";
+  s += "RMS of the error over the first and second half of the window (drift check), per DOF, against the "
+       "true "
+       "state and against the navigation solution the controller received:\n\n";
   s += "| controller | half |";
   for (const char* d : kDof) {
     s += std::string(" ") + d + " |";
   }
   s += "\n|---|---|---|---|---|---|---|---|\n";
   for (const NamedRun& r : runs) {
-    for (int h = 0; h < 2; ++h) {
-      s += std::string("| ") + controllerName(r.kind) + (h == 0 ? " | 1st |" : " | 2nd |");
+    const RunMetrics& m = r.result.metrics;
+    const std::array<const std::array<double, 6>*, 4> halves{&m.rms_first, &m.rms_second, &m.rms_nav_first,
+                                                             &m.rms_nav_second};
+    constexpr std::array<const char*, 4> kHalf{" | 1st |", " | 2nd |", " | 1st, vs navigation |",
+                                               " | 2nd, vs navigation |"};
+    for (std::size_t h = 0; h < halves.size(); ++h) {
+      s += std::string("| ") + controllerName(r.kind) + kHalf[h];
       for (std::size_t k = 0; k < 6; ++k) {
-        s += r.result.divergence.diverged()
-                 ? std::string(" diverged |")
-                 : " " + fmt("e3", h == 0 ? r.result.metrics.rms_first[k] : r.result.metrics.rms_second[k]) +
-                       " |";
+        s += r.result.divergence.diverged() ? std::string(" diverged |")
+                                            : " " + fmt("e3", (*halves[h])[k]) + " |";
       }
       s += "\n";
     }

@@ -71,7 +71,8 @@ OfflineRunResult runOffline(const Scenario& scenario, ControllerKind kind, const
 
   const double dt = scenario.dt();
   const int n = scenario.core.thrusters.count;
-  RunRecorder rec(out.combined_csv, n, dt, scenario.transient_s, scenario.duration_s, scenario.csv_period_s);
+  RunRecorder rec(out.combined_csv, scenario.core.thrusters, dt, scenario.transient_s, scenario.duration_s,
+                  scenario.csv_period_s);
   if (!rec.ok()) {
     result.error = "cannot write " + out.combined_csv;
     return result;
@@ -103,7 +104,7 @@ OfflineRunResult runOffline(const Scenario& scenario, ControllerKind kind, const
       fw_csv->add(tel);
     }
     plant_csv.add(k, sim.eta(), sim.nu(), sim.thrusts(), sim.lastCommand());
-    rec.add(k, tel.stepped ? tel.output : idle, sim.eta(), sim.nu(), sim.thrusts());
+    rec.add(k, tel.stepped ? tel.output : idle, sim.eta(), sim.nu(), sim.thrusts(), tel.measurement.eta);
     result.unanswered_ticks += t.answered ? 0U : 1U;
     result.node_fault_ticks += tel.state == app::SupervisorState::kFault ? 1U : 0U;
     if (tel.stepped) {

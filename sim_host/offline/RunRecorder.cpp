@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/Kinematics.hpp"
+#include "core/allocation/ThrustCurve.hpp"
 
 namespace auv::sim {
 
@@ -13,14 +14,20 @@ constexpr std::array<const char*, 6> kDof{"x", "y", "z", "phi", "theta", "psi"};
 constexpr std::array<const char*, 6> kNu{"u", "v", "w", "p", "q", "r"};
 }  // namespace
 
-RunRecorder::RunRecorder(const std::string& csv_path, int thruster_count, double dt_s, double transient_s,
-                         double duration_s, double csv_period_s)
+RunRecorder::RunRecorder(const std::string& csv_path, const core::ThrusterLayout& thrusters, double dt_s,
+                         double transient_s, double duration_s, double csv_period_s)
     : csv_path_(csv_path),
-      n_(thruster_count),
+      n_(std::clamp(thrusters.count, 0, core::kMaxThrusters)),
       dt_s_(dt_s),
       transient_s_(transient_s),
       split_s_(0.5 * (transient_s + duration_s)),
       csv_every_(std::max<std::uint64_t>(1U, static_cast<std::uint64_t>(std::llround(csv_period_s / dt_s)))) {
+  for (int i = 0; i < n_; ++i) {
+    const core::ThrusterParams& t = thrusters.thrusters[static_cast<std::size_t>(i)];
+    min_n_(i) = core::minThrust(t);
+    max_n_(i) = core::maxThrust(t);
+    step_n_(i) = t.rate_limit_n_per_s * dt_s;
+  }
   if (!csv_path_.empty()) {
     file_ = std::fopen(csv_path_.c_str(), "w");
     if (file_ != nullptr) {
@@ -103,21 +110,40 @@ void RunRecorder::writeRow(std::uint64_t tick, const core::CoreOutput& ctrl, con
 }
 
 void RunRecorder::add(std::uint64_t tick, const core::CoreOutput& ctrl, const core::Vector6& eta,
-                      const core::Vector6& nu, const core::ThrusterVector& thrust_n) {
+                      const core::Vector6& nu, const core::ThrusterVector& thrust_n,
+                      const core::Vector6& eta_nav) {
   const core::Vector6 err = core::trackingError(ctrl.reference.eta_d, eta);
   if (file_ != nullptr && tick % csv_every_ == 0U) {
     writeRow(tick, ctrl, eta, nu, err, thrust_n);
   }
   m_.fault_ticks += ctrl.safe_state ? 1U : 0U;
+  const core::ThrusterVector& f = ctrl.allocation.thrust_n;
   const double t = static_cast<double>(tick) * dt_s_;
   if (t < transient_s_) {
+    prev_n_ = f;
     return;
   }
+  bool at_thrust = false;
+  bool at_rate = false;
+  for (int i = 0; i < n_; ++i) {
+    const double tol = 1e-6 * (max_n_(i) - min_n_(i));
+    at_thrust = at_thrust || f(i) >= max_n_(i) - tol || f(i) <= min_n_(i) + tol;
+    const double df = f(i) - prev_n_(i);
+    at_rate = at_rate || (step_n_(i) > 0.0 && std::abs(df) >= step_n_(i) * (1.0 - 1e-6));
+    thrust_rate_sum_sq_ += (df / dt_s_) * (df / dt_s_);
+  }
+  prev_n_ = f;
+  at_thrust_limit_ += at_thrust ? 1U : 0U;
+  at_rate_limit_ += at_rate ? 1U : 0U;
   ++m_.samples;
   const bool first_half = t < split_s_;
   (first_half ? first_ : second_) += 1U;
+  const core::Vector6 err_nav = core::trackingError(ctrl.reference.eta_d, eta_nav);
   for (int i = 0; i < 6; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
+    const double n2 = err_nav[i] * err_nav[i];
+    nav_sq_[k] += n2;
+    (first_half ? nav_sq_first_ : nav_sq_second_)[k] += n2;
     const double e2 = err[i] * err[i];
     sum_sq_[k] += e2;
     (first_half ? sum_sq_first_ : sum_sq_second_)[k] += e2;
@@ -143,9 +169,16 @@ RunMetrics RunRecorder::finish() {
     m_.rms[k] = std::sqrt(mean(sum_sq_[k], m_.samples));
     m_.rms_first[k] = std::sqrt(mean(sum_sq_first_[k], first_));
     m_.rms_second[k] = std::sqrt(mean(sum_sq_second_[k], second_));
+    m_.rms_nav[k] = std::sqrt(mean(nav_sq_[k], m_.samples));
+    m_.rms_nav_first[k] = std::sqrt(mean(nav_sq_first_[k], first_));
+    m_.rms_nav_second[k] = std::sqrt(mean(nav_sq_second_[k], second_));
   }
   m_.effort_rms_n = std::sqrt(mean(effort_sum_sq_, m_.samples));
   m_.saturation_fraction = mean(static_cast<double>(saturated_), m_.samples);
+  m_.thrust_limit_fraction = mean(static_cast<double>(at_thrust_limit_), m_.samples);
+  m_.rate_limit_fraction = mean(static_cast<double>(at_rate_limit_), m_.samples);
+  m_.thrust_rate_rms_n_per_s =
+      std::sqrt(mean(thrust_rate_sum_sq_, m_.samples * static_cast<std::uint64_t>(std::max(n_, 1))));
   return m_;
 }
 
