@@ -116,6 +116,19 @@ demo: build
 bench: build
 	./tests/bench/run.sh $(BUILD_DIR)
 
+# make campaign — Monte-Carlo robustness campaign (docs/campaign.md §7): CAMPAIGN_DRAWS draws of
+# CAMPAIGN_SCENARIO shortened to CAMPAIGN_DURATION_S (60 s transient + 90 s measured on the vehicle scenario;
+# 200 draws x nn/pd/ct take about a quarter of an hour on two cores), every core, into build/campaign/.
+CAMPAIGN_SCENARIO ?= config/scenarios/npsauv_vehicle_current_noise.toml
+CAMPAIGN_DRAWS ?= 200
+CAMPAIGN_DURATION_S ?= 150
+CAMPAIGN_SEED ?= 1
+.PHONY: campaign
+campaign: configure
+	cmake --build --preset $(PRESET) -j $(JOBS) --target auv_campaign
+	$(BUILD_DIR)/sim_host/campaign/auv_campaign local --scenario $(CAMPAIGN_SCENARIO) --draws $(CAMPAIGN_DRAWS) \
+	  --duration-s $(CAMPAIGN_DURATION_S) --seed $(CAMPAIGN_SEED) --jobs $(JOBS) --out build/campaign
+
 # The Debian packages (docs/packaging.md): amd64 from the release preset, arm64 from the aarch64 preset
 # (cross build), both left in build/deb/. deb-check runs tests/package/check_deb.py on both.
 deb: build build-aarch64
