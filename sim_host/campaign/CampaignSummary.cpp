@@ -55,7 +55,7 @@ std::string fixed(double v, int digits) {
 }
 
 std::string percent(double share) {
-  return fixed(100.0 * share, 1) + " %";
+  return std::isnan(share) ? "–" : fixed(100.0 * share, 1) + " %";
 }
 
 template <class T>
@@ -163,6 +163,15 @@ CampaignFigures summarize(const CampaignTable& table) {
     }
     f.diverged_share[c] = static_cast<double>(f.diverged_count[c]) / static_cast<double>(f.draws);
   }
+  for (std::size_t c = 0; c < kControllers.size(); ++c) {
+    for (std::size_t a = 0; a < kAllocationColumns.size(); ++a) {
+      std::vector<double> v = table.numbers(std::string(kControllers[c]) + "_" + kAllocationColumns[a]);
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        v[i] = diverged[c][i] == 1.0 ? kNan : v[i];
+      }
+      f.allocation_median[c][a] = percentile(v, 0.5);
+    }
+  }
   f.worst_ratio.assign(f.draws, -kInf);
   std::vector<std::string> worst_dof(f.draws);
   for (std::size_t k = 0; k < kDof.size(); ++k) {
@@ -266,6 +275,14 @@ std::string summaryMarkdown(const CampaignFigures& f, const std::vector<std::str
   for (std::size_t c = 0; c < kControllers.size(); ++c) {
     md << "| " << kControllers[c] << " | " << f.diverged_count[c] << " | " << percent(f.diverged_share[c])
        << " |\n";
+  }
+  md << "\n## Allocation limits and weights (median over each controller's non-diverged draws)\n\n";
+  md << "| controller | any allocation limit | at a thrust limit | at a rate limit | thrust rate RMS [N/s] | "
+        "max ‖Ẑ‖_F |\n|---|---|---|---|---|---|\n";
+  for (std::size_t c = 0; c < kControllers.size(); ++c) {
+    const std::array<double, 5>& a = f.allocation_median[c];
+    md << "| " << kControllers[c] << " | " << percent(a[0]) << " | " << percent(a[1]) << " | "
+       << percent(a[2]) << " | " << fixed(a[3], 0) << " | " << fixed(a[4], 3) << " |\n";
   }
   md << "\n## Worst draws (largest nn/pd ratio over the DOFs)\n\n";
   if (f.worst.empty()) {

@@ -41,10 +41,18 @@ struct CampaignFigures {
   std::array<double, 6> nn_beats_pd{};     //!< share of all draws [0, 1]
   std::array<double, 3> diverged_share{};  //!< nn, pd, ct [0, 1]
   std::array<std::size_t, 3> diverged_count{};
+  /// Per controller (nn, pd, ct), the median over its non-diverged draws of the allocation columns
+  /// kAllocationColumns (NaN when the rows have no such column).
+  std::array<std::array<double, 5>, 3> allocation_median{};
   std::vector<WorstDraw> worst;               //!< up to 5, worst first
   std::vector<RankCorrelation> correlations;  //!< every drawn quantity, strongest |ρ| first
   std::vector<double> worst_ratio;            //!< per row of the table (NaN: undefined)
 };
+
+/// The per-controller columns summarised by their median ("<c>_" + name) and their headings.
+inline constexpr std::array<const char*, 5> kAllocationColumns{"saturation_fraction", "thrust_limit_fraction",
+                                                               "rate_limit_fraction",
+                                                               "thrust_rate_rms_n_per_s", "z_norm_max"};
 
 /// The drawn quantities whose correlation with the worst ratio is computed (columns of DrawRun's row).
 [[nodiscard]] const std::vector<std::string>& drawnQuantities();
