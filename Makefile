@@ -129,6 +129,20 @@ campaign: configure
 	$(BUILD_DIR)/sim_host/campaign/auv_campaign local --scenario $(CAMPAIGN_SCENARIO) --draws $(CAMPAIGN_DRAWS) \
 	  --duration-s $(CAMPAIGN_DURATION_S) --seed $(CAMPAIGN_SEED) --jobs $(JOBS) --out build/campaign
 
+# make soak — the vehicle scenario (config/scenarios/npsauv_vehicle_current_noise.toml) for SOAK_DURATION_S
+# simulated (6 h), NN, offline, in windows of SOAK_WINDOW_S (1 h); tests/soak/check_soak.py checks the
+# weights (max ‖Ẑ‖_F of the last hour ≤ the first's), no error growth from the first hour to the last, no
+# non-finite value, the resident memory flat after the first hour, and no rejected frame or fault. CI runs
+# the one-hour version (ctest -R Soak). Wall time measured on this 2-core machine: see the Makefile note in
+# tests/soak/CMakeLists.txt and config/scenarios/RESULTS.md.
+SOAK_DURATION_S ?= 21600
+SOAK_WINDOW_S ?= 3600
+.PHONY: soak
+soak: configure
+	cmake --build --preset $(PRESET) -j $(JOBS) --target auv_offline
+	cmake -DOFFLINE=$(BUILD_DIR)/sim_host/offline/auv_offline -DPYTHON=/usr/bin/python3 -DSOURCE=$(CURDIR) \
+	  -DWORK=build/soak -DDURATION_S=$(SOAK_DURATION_S) -DWINDOW_S=$(SOAK_WINDOW_S) -P tests/soak/soak.cmake
+
 # The Debian packages (docs/packaging.md): amd64 from the release preset, arm64 from the aarch64 preset
 # (cross build), both left in build/deb/. deb-check runs tests/package/check_deb.py on both.
 deb: build build-aarch64

@@ -72,7 +72,7 @@ add_subdirectory(sim_host/tune)  # gain design (auv_tune): library tests and its
 add_subdirectory(m7)  # host half of the bare-metal M7 image comparison (docs/m7-image.md)
 
 # Folders with their own rules (scripts, CLI tests, closed loop) add a CMakeLists.txt.
-foreach(sub tools sim_host/offline sim_host/campaign bench hil docs)
+foreach(sub tools sim_host/offline sim_host/campaign soak bench hil docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

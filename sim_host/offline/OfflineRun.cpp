@@ -73,6 +73,7 @@ OfflineRunResult runOffline(const Scenario& scenario, ControllerKind kind, const
   const int n = scenario.core.thrusters.count;
   RunRecorder rec(out.combined_csv, scenario.core.thrusters, dt, scenario.transient_s, scenario.duration_s,
                   scenario.csv_period_s);
+  rec.setWindow(out.window_s, scenario.duration_s);
   if (!rec.ok()) {
     result.error = "cannot write " + out.combined_csv;
     return result;

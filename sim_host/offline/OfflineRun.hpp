@@ -23,6 +23,7 @@ struct OfflineOutputs {
   std::string combined_csv;  //!< RunRecorder: every signal, decimated to scenario.csv_period_s
   std::string fw_csv;        //!< telemetry::TelemetryCsv (the firmware's telemetry, as auv_fw writes it)
   std::string plant_csv;     //!< PlantCsv (as auv_sim writes it)
+  double window_s = 0.0;     //!< > 0: also RunMetrics::windows, one per window_s after the transient [s]
 };
 
 struct OfflineRunResult {

@@ -139,6 +139,9 @@ void RunRecorder::add(std::uint64_t tick, const core::CoreOutput& ctrl, const co
   const bool first_half = t < split_s_;
   (first_half ? first_ : second_) += 1U;
   const core::Vector6 err_nav = core::trackingError(ctrl.reference.eta_d, eta_nav);
+  if (window_s_ > 0.0) {
+    addToWindow(t, ctrl, err, err_nav, at_thrust, at_rate);
+  }
   for (int i = 0; i < 6; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
     const double n2 = err_nav[i] * err_nav[i];
@@ -159,7 +162,72 @@ void RunRecorder::add(std::uint64_t tick, const core::CoreOutput& ctrl, const co
   m_.v_norm_end = ctrl.control.v_norm;
 }
 
+void RunRecorder::addToWindow(double t, const core::CoreOutput& ctrl, const core::Vector6& err,
+                              const core::Vector6& err_nav, bool at_thrust, bool at_rate) {
+  if (win_.samples == 0U) {
+    win_.t_start_s = m_.windows.empty() ? transient_s_ : m_.windows.back().t_start_s + window_s_;
+  } else if (t >= win_.t_start_s + window_s_) {
+    closeWindow();
+    win_.t_start_s = m_.windows.back().t_start_s + window_s_;
+  }
+  ++win_.samples;
+  win_.t_end_s = t;
+  win_thrust_ += at_thrust ? 1U : 0U;
+  win_rate_ += at_rate ? 1U : 0U;
+  bool finite = std::isfinite(ctrl.control.w_norm) && std::isfinite(ctrl.control.v_norm);
+  for (int i = 0; i < 6; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    win_.rms[k] += err[i] * err[i];  // sums until closeWindow
+    win_.rms_nav[k] += err_nav[i] * err_nav[i];
+    win_.max_abs_tau = std::max(win_.max_abs_tau, std::abs(ctrl.control.tau_body[i]));
+    finite = finite && std::isfinite(err[i]) && std::isfinite(ctrl.control.tau_body[i]);
+  }
+  win_.z_norm_max = std::max(win_.z_norm_max, std::hypot(ctrl.control.w_norm, ctrl.control.v_norm));
+  win_.nonfinite += finite ? 0U : 1U;
+}
+
+void RunRecorder::setWindow(double window_s, double duration_s) {
+  window_s_ = window_s > 0.0 ? window_s : 0.0;
+  m_.windows.clear();
+  if (window_s_ > 0.0) {
+    const double span_s = std::max(duration_s - transient_s_, 0.0);
+    m_.windows.reserve(static_cast<std::size_t>(std::ceil(span_s / window_s_)) + 1U);
+  }
+}
+
+void RunRecorder::closeWindow() {
+  WindowMetrics w = win_;
+  const double n = static_cast<double>(std::max<std::uint64_t>(w.samples, 1U));
+  for (std::size_t k = 0; k < 6; ++k) {
+    w.rms[k] = std::sqrt(w.rms[k] / n);
+    w.rms_nav[k] = std::sqrt(w.rms_nav[k] / n);
+  }
+  w.thrust_limit_fraction = static_cast<double>(win_thrust_) / n;
+  w.rate_limit_fraction = static_cast<double>(win_rate_) / n;
+  w.rss_kib = residentKib();
+  m_.windows.push_back(w);
+  win_ = WindowMetrics{};
+  win_thrust_ = 0U;
+  win_rate_ = 0U;
+}
+
+long RunRecorder::residentKib() {
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (f == nullptr) {
+    return 0;
+  }
+  long pages_total = 0;
+  long pages_resident = 0;
+  const int got = std::fscanf(f, "%ld %ld", &pages_total, &pages_resident);
+  static_cast<void>(std::fclose(f));
+  constexpr long kPageKib = 4;  // the page size of the hosts this tool runs on (x86-64, aarch64 Linux)
+  return got == 2 ? pages_resident * kPageKib : 0;
+}
+
 RunMetrics RunRecorder::finish() {
+  if (window_s_ > 0.0 && win_.samples > 0U) {
+    closeWindow();
+  }
   if (file_ != nullptr) {
     static_cast<void>(std::fclose(file_));
     file_ = nullptr;

@@ -7,12 +7,28 @@
 #include <array>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "core/ControlCore.hpp"
 #include "core/allocation/ThrusterParams.hpp"
 #include "telemetry/CsvLine.hpp"
 
 namespace auv::sim {
+
+/// One window of a long run (RunRecorder::setWindow): what a soak compares hour by hour.
+struct WindowMetrics {
+  double t_start_s = 0.0;           //!< window start [s]
+  double t_end_s = 0.0;             //!< last tick recorded in it [s]
+  std::array<double, 6> rms{};      //!< RMS of ηd − η [m, rad]
+  std::array<double, 6> rms_nav{};  //!< RMS of ηd − η̃ [m, rad]
+  double z_norm_max = 0.0;          //!< max ‖Ẑ‖_F
+  double max_abs_tau = 0.0;         //!< max |τ_i| [N, N m]
+  double thrust_limit_fraction = 0.0;
+  double rate_limit_fraction = 0.0;
+  std::uint64_t nonfinite = 0U;  //!< ticks with a non-finite error, τ or weight norm
+  std::uint64_t samples = 0U;
+  long rss_kib = 0;  //!< the process's resident set at the window's end [KiB] (0: unknown)
+};
 
 struct RunMetrics {
   std::array<double, 6> rms{};         //!< RMS of ηd − η after the transient [m, rad]
@@ -38,13 +54,14 @@ struct RunMetrics {
   /// RMS over post-transient ticks and thrusters of the commanded thrust's rate of change (f_k − f_{k−1})/dt
   /// [N/s]: what the ESCs and the batteries see of command chatter.
   double thrust_rate_rms_n_per_s = 0.0;
-  double w_norm_end = 0.0;         //!< ‖Ŵ‖_F at the end
-  double v_norm_end = 0.0;         //!< ‖V̂‖_F at the end
-  double z_norm_max_first = 0.0;   //!< max ‖Ẑ‖_F over the first half of the window
-  double z_norm_max_second = 0.0;  //!< max ‖Ẑ‖_F over the second half
-  double max_abs_tau = 0.0;        //!< max |τ_i| requested, any DOF [N or N m] (boundedness)
-  std::uint64_t fault_ticks = 0U;  //!< ticks in the safe state
-  std::uint64_t samples = 0U;      //!< post-transient ticks
+  double w_norm_end = 0.0;             //!< ‖Ŵ‖_F at the end
+  double v_norm_end = 0.0;             //!< ‖V̂‖_F at the end
+  double z_norm_max_first = 0.0;       //!< max ‖Ẑ‖_F over the first half of the window
+  double z_norm_max_second = 0.0;      //!< max ‖Ẑ‖_F over the second half
+  double max_abs_tau = 0.0;            //!< max |τ_i| requested, any DOF [N or N m] (boundedness)
+  std::uint64_t fault_ticks = 0U;      //!< ticks in the safe state
+  std::uint64_t samples = 0U;          //!< post-transient ticks
+  std::vector<WindowMetrics> windows;  //!< per window of RunRecorder::setWindow (empty: off)
 };
 
 class RunRecorder {
@@ -65,8 +82,15 @@ class RunRecorder {
   void add(std::uint64_t tick, const core::CoreOutput& ctrl, const core::Vector6& eta,
            const core::Vector6& nu, const core::ThrusterVector& thrust_n, const core::Vector6& eta_nav);
 
+  /// Also keep metrics per window of window_s [s] after the transient (a soak's hour by hour); ≤ 0 = off.
+  /// Windows are reserved here, so add() does not allocate.
+  void setWindow(double window_s, double duration_s);
+
   /// Close the CSV and return the metrics.
   RunMetrics finish();
+
+  /// Resident set size of this process [KiB] from /proc/self/statm; 0 where it cannot be read.
+  [[nodiscard]] static long residentKib();
 
  private:
   void writeHeader();
@@ -92,8 +116,16 @@ class RunRecorder {
   core::ThrusterVector max_n_ = core::ThrusterVector::Zero();   //!< forward limit [N]
   core::ThrusterVector step_n_ = core::ThrusterVector::Zero();  //!< rate window per tick [N], 0 = none
   core::ThrusterVector prev_n_ = core::ThrusterVector::Zero();  //!< commanded thrust of the tick before [N]
+  void addToWindow(double t, const core::CoreOutput& ctrl, const core::Vector6& err,
+                   const core::Vector6& err_nav, bool at_thrust, bool at_rate);
+  void closeWindow();
+
   RunMetrics m_{};
   telemetry::CsvLine line_{};
+  double window_s_ = 0.0;  //!< 0 = no windows
+  WindowMetrics win_{};    //!< the open window (sums in rms/rms_nav until closeWindow)
+  std::uint64_t win_thrust_ = 0U;
+  std::uint64_t win_rate_ = 0U;
 };
 
 }  // namespace auv::sim

@@ -5,10 +5,12 @@
 // (byte-comparable with auv_sim --plant-csv), and <out>/metrics.md, and prints the metrics table. Exit 0 on
 // success, 1 on a bad scenario (every error printed with file, key and reason), 2 on a run failure, 3 when a
 // run diverged (its plant left the scenario's envelope: PlantEnvelope.hpp; the other runs and the table,
-// which says "diverged" for it, are still written).
+// which says "diverged" for it, are still written). --window-s adds <out>/<controller>_windows.csv (the
+// soak's hour-by-hour table, tests/soak/check_soak.py).
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <array>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +21,36 @@
 #include "sim_host/offline/Scenario.hpp"
 
 namespace {
+
+/// One row per window (RunRecorder::setWindow), plus the run's reject counters on every row.
+bool writeWindows(const std::string& path, const auv::sim::OfflineRunResult& r) {
+  std::ofstream f(path);
+  constexpr std::array<const char*, 6> kDof{"x", "y", "z", "phi", "theta", "psi"};
+  f << "window,t_start_s,t_end_s,samples";
+  for (const char* d : kDof) {
+    f << ",rms_" << d;
+  }
+  for (const char* d : kDof) {
+    f << ",rms_nav_" << d;
+  }
+  f << ",z_norm_max,max_abs_tau,thrust_limit_fraction,rate_limit_fraction,nonfinite,rss_kib,nav_rejects,"
+       "cmd_rejects,fault_ticks\n";
+  f.precision(17);
+  for (std::size_t i = 0; i < r.metrics.windows.size(); ++i) {
+    const auv::sim::WindowMetrics& w = r.metrics.windows[i];
+    f << i << "," << w.t_start_s << "," << w.t_end_s << "," << w.samples;
+    for (const double v : w.rms) {
+      f << "," << v;
+    }
+    for (const double v : w.rms_nav) {
+      f << "," << v;
+    }
+    f << "," << w.z_norm_max << "," << w.max_abs_tau << "," << w.thrust_limit_fraction << ","
+      << w.rate_limit_fraction << "," << w.nonfinite << "," << w.rss_kib << "," << r.nav_rejects << ","
+      << r.cmd_rejects << "," << r.metrics.fault_ticks << "\n";
+  }
+  return static_cast<bool>(f);
+}
 
 int run(int argc, char** argv) {
   CLI::App app{"auv_offline: closed-loop simulation of the NN controller, core and plant in one process"};
@@ -34,6 +66,11 @@ int run(int argc, char** argv) {
   app.add_option("--duration-s", duration_s, "override the scenario's duration [s]")
       ->check(CLI::PositiveNumber);
   app.add_flag("--no-csv", no_csv, "write no CSV (benchmarking)");
+  double window_s = 0.0;
+  app.add_option("--window-s", window_s,
+                 "also write <out>/<controller>_windows.csv: metrics per window of this length after the "
+                 "transient, with the process's resident memory at each window's end (soak) [s]")
+      ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
 
   auv::config::Loaded<auv::sim::Scenario> loaded = auv::sim::loadScenario(scenario_path);
@@ -72,6 +109,7 @@ int run(int argc, char** argv) {
         outputs.plant_csv = base + "_plant.csv";
       }
     }
+    outputs.window_s = window_s;
     const std::string& csv = outputs.combined_csv;
     auv::sim::OfflineRunResult r = auv::sim::runOffline(sc, k, outputs);
     if (!r.ok) {
@@ -91,6 +129,10 @@ int run(int argc, char** argv) {
                 << auv::sim::violationName(d.what) << "), eta = [" << d.eta.transpose() << "], nu = ["
                 << d.nu.transpose() << "]; run stopped\n";
       diverged = true;
+    }
+    if (!r.metrics.windows.empty() && !writeWindows(base + "_windows.csv", r)) {
+      std::cerr << "auv_offline: cannot write " << base << "_windows.csv\n";
+      return 2;
     }
     any_diverged = any_diverged || diverged;
     runs.push_back({k, r});

@@ -66,5 +66,32 @@ TEST(RunRecorderTest, TheErrorAgainstNavigationLeavesTheNavigationErrorOut) {
   EXPECT_NEAR(m.rms_nav_second[0], 0.01, 1e-15);
 }
 
+TEST(RunRecorderTest, WindowsSplitTheRunAfterTheTransientWithTheirOwnRms) {
+  // 10 ticks, transient 2 ticks, windows of 3 ticks: [2, 5), [5, 8), [8, 10).
+  RunRecorder rec("", twoThrusters(), kDt, 0.002, 0.010, 1.0);
+  rec.setWindow(0.003, 0.010);
+  const core::ThrusterVector f = core::ThrusterVector::Zero();
+  for (std::uint64_t k = 0; k < 10; ++k) {
+    core::Vector6 truth = core::Vector6::Zero();
+    truth[1] = 0.001 * static_cast<double>(k);  // error grows with the tick
+    core::CoreOutput o;
+    o.control.w_norm = static_cast<double>(k);
+    rec.add(k, o, truth, core::Vector6::Zero(), f, truth);
+  }
+  const RunMetrics m = rec.finish();
+  ASSERT_EQ(m.windows.size(), 3U);
+  EXPECT_EQ(m.windows[0].samples, 3U);
+  EXPECT_EQ(m.windows[1].samples, 3U);
+  EXPECT_EQ(m.windows[2].samples, 2U);
+  EXPECT_NEAR(m.windows[0].t_start_s, 0.002, 1e-15);
+  EXPECT_NEAR(m.windows[2].t_start_s, 0.008, 1e-15);
+  EXPECT_NEAR(m.windows[1].rms[1], std::sqrt((25e-6 + 36e-6 + 49e-6) / 3.0), 1e-15);  // ticks 5, 6, 7
+  EXPECT_NEAR(m.windows[2].rms_nav[1], std::sqrt((64e-6 + 81e-6) / 2.0), 1e-15);
+  EXPECT_DOUBLE_EQ(m.windows[0].z_norm_max, 4.0);  // ticks 2–4
+  EXPECT_DOUBLE_EQ(m.windows[2].z_norm_max, 9.0);
+  EXPECT_EQ(m.windows[1].nonfinite, 0U);
+  EXPECT_GT(m.windows[2].rss_kib, 0);  // /proc/self/statm on the Linux hosts the simulator runs on
+}
+
 }  // namespace
 }  // namespace auv::sim
