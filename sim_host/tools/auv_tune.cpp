@@ -5,11 +5,16 @@
 //
 //   auv_tune --vehicle npsauv|bluerov2_heavy --thrusters FILE --lag-s T [--scenario FILE]
 //            [--eta-sigma 6×σ --nu-sigma 6×σ] [--eta-drift-sigma 6×σ --nu-drift-sigma 6×σ]
-//            [--hidden-units N] [--dt-s DT] [-o OUT.toml]
+//            [--filter-cutoff-rad-s W] [--min-phase-margin-deg 45] [--hidden-units N] [--dt-s DT] [-o
+//            OUT.toml]
+//   auv_tune check --controller FILE --vehicle … --thrusters FILE --lag-s T [--scenario FILE] [noise options]
+//            [--min-phase-margin-deg 45] [--dt-s DT]
+// The second form checks an existing controller file against the same rules
+// (sim_host/tune/ControllerCheck.hpp) and prints one PASS/FAIL line per rule with its number.
 //
-// Exit codes: 0 a design was printed (or written to -o); 2 bad input (command line, thruster or scenario
-// file: the message names file, key and reason); 3 no safe design (the message names the rule that failed);
-// 1 unexpected internal failure (e.g. -o not writable).
+// Exit codes: 0 a design was printed (or written to -o) / every check passed; 2 bad input (command line,
+// controller, thruster or scenario file: the message names file, key and reason); 3 no safe design (the
+// message names the rule that failed) / a check failed; 1 unexpected internal failure (e.g. -o not writable).
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -22,10 +27,13 @@
 #include <vector>
 
 #include "config/ConfigError.hpp"
+#include "config/ControllerConfig.hpp"
 #include "config/ThrusterConfig.hpp"
 #include "core/nn/NnParams.hpp"
 #include "sim_host/plant/BlueRov2Heavy.hpp"
 #include "sim_host/plant/NpsAuvWrench.hpp"
+#include "sim_host/tune/CheckReport.hpp"
+#include "sim_host/tune/ControllerCheck.hpp"
 #include "sim_host/tune/ControllerToml.hpp"
 #include "sim_host/tune/GainDesign.hpp"
 #include "sim_host/tune/ScenarioNoise.hpp"
@@ -77,6 +85,55 @@ std::string tidy(double value) {
   return auv::tune::tidyText(auv::tune::roundSignificant(value, 3), 3);
 }
 
+/// The navigation noise options both modes share: a scenario's [noise] and command-line overrides.
+struct NoiseOptions {
+  std::string scenario_path;
+  std::vector<double> eta_sigma;
+  std::vector<double> nu_sigma;
+  std::vector<double> eta_drift_sigma;
+  std::vector<double> nu_drift_sigma;
+
+  void addTo(CLI::App& app) {
+    app.add_option("--scenario", scenario_path,
+                   "scenario file whose [noise] table gives the navigation noise");
+    app.add_option("--eta-sigma", eta_sigma, "white η noise per sample, 6 values [m m m rad rad rad]")
+        ->expected(6);
+    app.add_option("--nu-sigma", nu_sigma, "white ν noise per sample, 6 values [m/s ×3, rad/s ×3]")
+        ->expected(6);
+    app.add_option("--eta-drift-sigma", eta_drift_sigma, "stationary η drift σ, 6 values [m ×3, rad ×3]")
+        ->expected(6);
+    app.add_option("--nu-drift-sigma", nu_drift_sigma, "stationary ν drift σ, 6 values [m/s ×3, rad/s ×3]")
+        ->expected(6);
+  }
+
+  /// Fills `noise` and says where it came from in `source`; false (message on stderr) on bad input.
+  bool read(auv::tune::NavigationNoise& noise, std::string& source) const {
+    source = "none (no --scenario, no --eta-sigma/--nu-sigma: σ = 0)";
+    if (!scenario_path.empty()) {
+      std::vector<auv::config::ConfigError> errors;
+      auv::tune::readScenarioNoise(scenario_path, noise, errors);
+      if (!errors.empty()) {
+        std::cerr << "auv_tune: scenario file rejected:\n" << auv::config::formatErrors(errors);
+        return false;
+      }
+      source = "[noise] of " + scenario_path;
+    }
+    std::string error;
+    if (!takeSix(eta_sigma, "--eta-sigma", noise.eta_sigma, error) ||
+        !takeSix(nu_sigma, "--nu-sigma", noise.nu_sigma, error) ||
+        !takeSix(eta_drift_sigma, "--eta-drift-sigma", noise.eta_drift_sigma, error) ||
+        !takeSix(nu_drift_sigma, "--nu-drift-sigma", noise.nu_drift_sigma, error)) {
+      std::cerr << "auv_tune: " << error << "\n";
+      return false;
+    }
+    if (!eta_sigma.empty() || !nu_sigma.empty() || !eta_drift_sigma.empty() || !nu_drift_sigma.empty()) {
+      source = (scenario_path.empty() ? std::string("the command line")
+                                      : "[noise] of " + scenario_path + " with command-line overrides");
+    }
+    return true;
+  }
+};
+
 /// The command line without -o/--output, to put in the file's header.
 std::string reproducingCommand(int argc, char** argv) {
   std::string s = "auv_tune";
@@ -94,18 +151,16 @@ std::string reproducingCommand(int argc, char** argv) {
   return s;
 }
 
-int run(int argc, char** argv) {
+int runDesign(int argc, char** argv) {
   CLI::App app{"auv_tune: gain design for the NN trajectory controller (docs/gain-design.md)"};
   std::string vehicle;
   std::string thrusters_path;
   double lag_s = 0.0;
-  std::string scenario_path;
-  std::vector<double> eta_sigma;
-  std::vector<double> nu_sigma;
-  std::vector<double> eta_drift_sigma;
-  std::vector<double> nu_drift_sigma;
+  NoiseOptions noise;
   int hidden_units = auv::core::kNnHidden;
   std::optional<double> dt_s;
+  double filter_cutoff_rad_s = 0.0;
+  double min_phase_margin_deg = auv::tune::DesignRules{}.min_phase_margin_deg;
   std::string output_path;
   app.add_option("--vehicle", vehicle, "npsauv | bluerov2_heavy (sets M_ii from the simulator's plant)")
       ->required()
@@ -115,19 +170,17 @@ int run(int argc, char** argv) {
   app.add_option("--lag-s", lag_s, "slowest credible first-order thruster time constant T [s]")
       ->required()
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--scenario", scenario_path, "scenario file whose [noise] table gives the navigation noise");
-  app.add_option("--eta-sigma", eta_sigma, "white η noise per sample, 6 values [m m m rad rad rad]")
-      ->expected(6);
-  app.add_option("--nu-sigma", nu_sigma, "white ν noise per sample, 6 values [m/s ×3, rad/s ×3]")
-      ->expected(6);
-  app.add_option("--eta-drift-sigma", eta_drift_sigma, "stationary η drift σ, 6 values [m ×3, rad ×3]")
-      ->expected(6);
-  app.add_option("--nu-drift-sigma", nu_drift_sigma, "stationary ν drift σ, 6 values [m/s ×3, rad/s ×3]")
-      ->expected(6);
+  noise.addTo(app);
   app.add_option("--hidden-units", hidden_units, "N_h (default: the build's kNnHidden)")
       ->check(CLI::PositiveNumber);
   app.add_option("--dt-s", dt_s, "control period [s] (default: the thruster file's allocation dt, 1 kHz)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--filter-cutoff-rad-s", filter_cutoff_rad_s,
+                 "measurement low-pass cutoff ω_f on every η and ν state [rad/s]; 0 = none (default)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--min-phase-margin-deg", min_phase_margin_deg,
+                 "phase margin budget of rule 2 [deg] (default 45)")
+      ->check(CLI::Range(0.0, 90.0));
   app.add_option("-o,--output", output_path, "write the controller TOML here instead of stdout");
   try {
     app.parse(argc, argv);
@@ -147,6 +200,8 @@ int run(int argc, char** argv) {
   in.inertia = *inertia;
   in.lag_s = lag_s;
   in.hidden_units = hidden_units;
+  in.filter_cutoff_rad_s = filter_cutoff_rad_s;
+  in.rules.min_phase_margin_deg = min_phase_margin_deg;
 
   const auv::config::Loaded<auv::config::ThrusterConfig> thrusters =
       auv::config::loadThrusters(thrusters_path);
@@ -161,27 +216,9 @@ int run(int argc, char** argv) {
     in.thruster_names.push_back(thrusters.value->names[static_cast<std::size_t>(j)]);
   }
 
-  std::string noise_source = "none (no --scenario, no --eta-sigma/--nu-sigma: σ = 0)";
-  if (!scenario_path.empty()) {
-    std::vector<auv::config::ConfigError> errors;
-    auv::tune::readScenarioNoise(scenario_path, in.noise, errors);
-    if (!errors.empty()) {
-      std::cerr << "auv_tune: scenario file rejected:\n" << auv::config::formatErrors(errors);
-      return kExitBadInput;
-    }
-    noise_source = "[noise] of " + scenario_path;
-  }
-  std::string error;
-  if (!takeSix(eta_sigma, "--eta-sigma", in.noise.eta_sigma, error) ||
-      !takeSix(nu_sigma, "--nu-sigma", in.noise.nu_sigma, error) ||
-      !takeSix(eta_drift_sigma, "--eta-drift-sigma", in.noise.eta_drift_sigma, error) ||
-      !takeSix(nu_drift_sigma, "--nu-drift-sigma", in.noise.nu_drift_sigma, error)) {
-    std::cerr << "auv_tune: " << error << "\n";
+  std::string noise_source;
+  if (!noise.read(in.noise, noise_source)) {
     return kExitBadInput;
-  }
-  if (!eta_sigma.empty() || !nu_sigma.empty() || !eta_drift_sigma.empty() || !nu_drift_sigma.empty()) {
-    noise_source = (scenario_path.empty() ? std::string("the command line")
-                                          : "[noise] of " + scenario_path + " with command-line overrides");
   }
   if (hidden_units != auv::core::kNnHidden) {
     std::cerr << "auv_tune: warning: --hidden-units " << hidden_units
@@ -218,6 +255,93 @@ int run(int argc, char** argv) {
     return kExitInternal;
   }
   return kExitOk;
+}
+
+/// auv_tune check: the rules for an existing controller file (sim_host/tune/ControllerCheck.hpp).
+int runCheck(int argc, char** argv) {
+  CLI::App app{
+      "auv_tune check: the design rule of docs/nn-controller.md §11.5 for an existing controller file "
+      "(docs/gain-design.md §5)"};
+  app.name("auv_tune check");
+  std::string controller_path;
+  std::string vehicle;
+  std::string thrusters_path;
+  double lag_s = 0.0;
+  NoiseOptions noise;
+  std::optional<double> dt_s;
+  double min_phase_margin_deg = auv::tune::DesignRules{}.min_phase_margin_deg;
+  app.add_option("--controller", controller_path, "controller file (config/controller/*.toml)")->required();
+  app.add_option("--vehicle", vehicle, "npsauv | bluerov2_heavy (sets M_ii from the simulator's plant)")
+      ->required()
+      ->check(CLI::IsMember({"npsauv", "bluerov2_heavy"}));
+  app.add_option("--thrusters", thrusters_path, "thruster file (config/vehicles/*_thrusters.toml)")
+      ->required();
+  app.add_option("--lag-s", lag_s, "slowest credible first-order thruster time constant T [s]")
+      ->required()
+      ->check(CLI::NonNegativeNumber);
+  noise.addTo(app);
+  app.add_option("--dt-s", dt_s, "control period [s] (default: the thruster file's allocation dt, 1 kHz)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--min-phase-margin-deg", min_phase_margin_deg,
+                 "phase margin the NN and PD loops must have [deg] (default 45, rule 2)")
+      ->check(CLI::Range(0.0, 90.0));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    (void)app.exit(e);
+    return kExitBadInput;
+  }
+
+  const auv::config::Loaded<auv::core::NnControllerParams> controller =
+      auv::config::loadController(controller_path);
+  if (!controller.ok()) {
+    std::cerr << "auv_tune: controller file rejected:\n" << auv::config::formatErrors(controller.errors);
+    return kExitBadInput;
+  }
+  const std::optional<auv::core::Vector6> inertia = vehicleInertia(vehicle);
+  if (!inertia) {
+    std::cerr << "auv_tune: --vehicle: unknown vehicle \"" << vehicle << "\"\n";
+    return kExitBadInput;
+  }
+  const auv::config::Loaded<auv::config::ThrusterConfig> thrusters =
+      auv::config::loadThrusters(thrusters_path);
+  if (!thrusters.ok()) {
+    std::cerr << "auv_tune: thruster file rejected:\n" << auv::config::formatErrors(thrusters.errors);
+    return kExitBadInput;
+  }
+  auv::tune::VehicleLoop loop;
+  loop.inertia = *inertia;
+  loop.layout = thrusters.value->layout;
+  loop.dt_s = dt_s.value_or(thrusters.value->allocation.dt_s);
+  loop.lag_s = lag_s;
+  loop.min_phase_margin_deg = min_phase_margin_deg;
+  for (int j = 0; j < loop.layout.count; ++j) {
+    loop.thruster_names.push_back(thrusters.value->names[static_cast<std::size_t>(j)]);
+  }
+  if (auv::tune::allocatorPseudoInverse(loop.layout, thrusters.value->allocation.weights, loop.pinv) <
+      auv::core::kDof) {
+    std::cerr << "auv_tune: " << thrusters_path << ": the effectiveness matrix has rank < 6\n";
+    return kExitBadInput;
+  }
+  std::string noise_source;
+  if (!noise.read(loop.noise, noise_source)) {
+    return kExitBadInput;
+  }
+  const auv::tune::ControllerCheck check =
+      auv::tune::checkController(*controller.value, auv::core::kNnHidden, loop);
+  std::cout << auv::tune::checkReport(check, *controller.value, loop,
+                                      {controller_path, vehicle, thrusters_path, noise_source});
+  return check.pass ? kExitOk : kExitNoSafeDesign;
+}
+
+/// `auv_tune check …` checks a file; anything else is the design mode's command line.
+int run(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "check") {
+    return runCheck(argc - 1, argv + 1);
+  }
+  return runDesign(argc, argv);
 }
 
 }  // namespace

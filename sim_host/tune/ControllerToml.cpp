@@ -7,6 +7,7 @@
 #include <sstream>
 #include <vector>
 
+#include "sim_host/tune/FilteredNoise.hpp"
 #include "sim_host/tune/LoopMargin.hpp"
 #include "sim_host/tune/TidyNumber.hpp"
 
@@ -76,6 +77,11 @@ void writeHeader(std::ostringstream& o, const GainDesign& d, const DesignInputs&
     << "# Inputs: thrusters " << src.thrusters_file << " (B, limits, rate limits, allocator weights);\n"
     << "# control period dt = " << num(in.dt_s) << " s; slowest credible thruster lag T = " << num(in.lag_s)
     << " s;\n# noise: " << src.noise_source << ";\n"
+    << "# measurement filter: "
+    << (d.filter_cutoff_rad_s > 0.0 ? "ω_f = " + num(d.filter_cutoff_rad_s) +
+                                          " rad/s on every state of η and ν (--filter-cutoff-rad-s)"
+                                    : std::string("none"))
+    << "; phase margin budget " << num(in.rules.min_phase_margin_deg) << "°;\n"
     << "# N_h = " << d.hidden_units << ", M_ii (rigid body + added mass) = " << list(in.inertia, 0, 3, 6)
     << " kg, " << list(in.inertia, 3, 3, 6) << " kg m².\n"
     << "#\n"
@@ -99,17 +105,34 @@ void writeHeader(std::ostringstream& o, const GainDesign& d, const DesignInputs&
     << " at the NN crossover (rule 4: ≤ 0.2, i.e. adaptation 1/ω_I ≥ 5/ω_c; F is rounded to 3 digits).\n"
     << "#   4. Kv = 220 /s (paper); K_P from |L(jω_c)| = 1: S/M = " << num(d.s_over_m)
     << ", K_P = (S/M)·Kv = " << num(d.k_p_rad_s) << " rad/s.\n"
-    << "#   5. Loop with the rounded values, L(s) = K_P(1 + ω_I/s)(s + Λ)/(s²(1 + sT))·e^(−s·dt)\n"
+    << "#   5. Loop with the rounded values, L(s) = K_P(1 + ω_I/s)(s + Λ)/(s²(1 + sT)"
+    << (d.filter_cutoff_rad_s > 0.0 ? "(1 + s/ω_f)" : "") << ")·e^(−s·dt)\n"
     << "#      (docs/nn-controller.md §11.1), worst DOF:\n"
     << "#        NN: ω_c = " << num(d.omega_c_nn_rad_s)
     << " rad/s (ω_c·T = " << num(d.omega_c_nn_rad_s * in.lag_s) << "), φ_m = " << num(d.phase_margin_nn_deg)
     << "° (≥ " << num(in.rules.min_phase_margin_deg) << "°)\n"
     << "#        PD: ω_c = " << num(d.omega_c_pd_rad_s) << " rad/s, φ_m = " << num(d.phase_margin_pd_deg)
-    << "° (ceiling asin((1 − ΛT)/(1 + ΛT)) = " << num(d.pd_margin_ceiling_deg) << "°)\n"
-    << "#        hard bound T·(Λ + ω_I) = " << num(d.lag_bound) << " < 1 (§11.1)\n"
-    << "#   6. Noise (rule 5): σ_r = √(σ_ν² + Λ²σ_η²) = " << list(d.sigma_r, 0, 3) << " m/s, "
-    << list(d.sigma_r, 3, 3) << " rad/s;\n"
-    << "#      σ_τ = S·Kv·σ_r = " << list(d.sigma_tau, 0, 3) << " N, " << list(d.sigma_tau, 3, 3)
+    << "° (ceiling "
+    << (d.filter_cutoff_rad_s > 0.0 ? "asin((1 − ΛT_b)/(1 + ΛT_b)), T_b = T + 1/ω_f"
+                                    : "asin((1 − ΛT)/(1 + ΛT))")
+    << " = " << num(d.pd_margin_ceiling_deg) << "°)\n"
+    << "#        hard bound " << (d.filter_cutoff_rad_s > 0.0 ? "(T + 1/ω_f)" : "T")
+    << "·(Λ + ω_I) = " << num(d.lag_bound) << " < 1 (§11.1)\n";
+  if (d.filter_cutoff_rad_s > 0.0) {
+    const double alpha = d.filter_alpha;
+    o << "#        the filter costs atan(ω_c/ω_f) = " << num(d.filter_phase_deg)
+      << "° of it at ω_c = " << num(d.omega_c_nn_rad_s) << " rad/s\n"
+      << "#   6. Noise (rule 5), filtered (α = 1 − e^(−ω_f·dt) = " << num(alpha)
+      << "; docs/gain-design.md §3): white RMS × √(α/(2 − α)) = " << num(filteredRms(1.0, alpha))
+      << ",\n#      its tick change × α/√(2 − α) = " << num(filteredTickChange(1.0, alpha) / std::sqrt(2.0))
+      << " of the unfiltered √2·σ; σ_r = √(σ̃_ν² + Λ²σ̃_η²) = " << list(d.sigma_r, 0, 3) << " m/s, "
+      << list(d.sigma_r, 3, 3) << " rad/s\n#      (unfiltered " << list(d.wrench.sigma_r_unfiltered, 0, 3)
+      << " m/s, " << list(d.wrench.sigma_r_unfiltered, 3, 3) << " rad/s);\n";
+  } else {
+    o << "#   6. Noise (rule 5): σ_r = √(σ_ν² + Λ²σ_η²) = " << list(d.sigma_r, 0, 3) << " m/s, "
+      << list(d.sigma_r, 3, 3) << " rad/s;\n";
+  }
+  o << "#      σ_τ = S·Kv·σ_r = " << list(d.sigma_tau, 0, 3) << " N, " << list(d.sigma_tau, 3, 3)
     << " N m; per thruster through the allocator's B⁺:\n";
   for (const NoiseGroup& g : groupNoise(d.noise)) {
     o << "#        " << joined(g.names) << ":\n#          σ_f ≤ " << num(g.sigma_n) << " N; tick change "
@@ -179,6 +202,21 @@ std::string controllerToml(const GainDesign& d, const DesignInputs& in, const De
     << "eta_d      = " << list(p.input_scale, core::kNnBlockEtaD, 6) << "   # ηd [1/m, 1/rad]\n"
     << "eta_dot    = " << list(p.input_scale, core::kNnBlockEtaDot, 6) << "   # η̇ [s/m, s/rad]\n"
     << "eta        = " << list(p.input_scale, core::kNnBlockEta, 6) << "   # η [1/m, 1/rad]\n\n"
+    << "[measurement_filter]\n";
+  if (d.filter_cutoff_rad_s > 0.0) {
+    o << "# First-order low-pass on the navigation solution (core/MeasurementFilter.hpp), "
+         "--filter-cutoff-rad-s "
+      << num(d.filter_cutoff_rad_s) << ".\n# Why: rule 5 sees the filtered noise: its change per tick × "
+      << num(filteredTickChange(1.0, d.filter_alpha) / std::sqrt(2.0)) << ", its RMS × "
+      << num(filteredRms(1.0, d.filter_alpha)) << " (α = " << num(d.filter_alpha)
+      << ", design chain step 6).\n# Price: atan(ω_c/ω_f) = " << num(d.filter_phase_deg)
+      << "° of phase margin at ω_c = " << num(d.omega_c_nn_rad_s) << " rad/s (step 5).\n";
+  } else {
+    o << "# Off (no --filter-cutoff-rad-s): the law sees the measurement as it is "
+         "(core/MeasurementFilter.hpp).\n";
+  }
+  o << "eta_cutoff_rad_s = " << list(p.filter_eta_cutoff_rad_s, 0, 6) << "   # [rad/s] 0 = off\n"
+    << "nu_cutoff_rad_s = " << list(p.filter_nu_cutoff_rad_s, 0, 6) << "    # [rad/s] 0 = off\n\n"
     << "[init]\n"
     << "# firmware/core/nn/NnParams.hpp defaults: V̂(0) ±0.5 breaks the hidden-unit symmetry, Ŵ(0) = 0 starts "
        "bumpless, fixed "

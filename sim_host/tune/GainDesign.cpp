@@ -7,8 +7,7 @@
 #include <cstddef>
 #include <sstream>
 
-#include "core/allocation/ThrusterEffectiveness.hpp"
-#include "core/allocation/WeightedPseudoInverse.hpp"
+#include "sim_host/tune/FilteredNoise.hpp"
 #include "sim_host/tune/LoopMargin.hpp"
 #include "sim_host/tune/TidyNumber.hpp"
 
@@ -44,6 +43,13 @@ std::string checkInputs(const DesignInputs& in) {
   if (in.hidden_units < 1) {
     return "hidden units: N_h must be ≥ 1";
   }
+  if (!std::isfinite(in.filter_cutoff_rad_s) || in.filter_cutoff_rad_s < 0.0) {
+    return "filter: the cutoff ω_f must be finite and ≥ 0 [rad/s] (0 = no filter)";
+  }
+  if (!std::isfinite(in.rules.min_phase_margin_deg) || !(in.rules.min_phase_margin_deg > 0.0) ||
+      !(in.rules.min_phase_margin_deg < 90.0)) {
+    return "rules: the phase margin budget must be in (0, 90) [deg]";
+  }
   const NavigationNoise& n = in.noise;
   for (const core::Vector6* v : {&n.eta_sigma, &n.nu_sigma, &n.eta_drift_sigma, &n.nu_drift_sigma}) {
     if (!allFinite(*v) || (v->array() < 0.0).any()) {
@@ -69,16 +75,6 @@ std::string checkInputs(const DesignInputs& in) {
     return "rules: need max crossover > min crossover > 0 and 0 < step < 1";
   }
   return {};
-}
-
-/// Per-tick increment of a Gauss–Markov drift: σ·√(2(1 − e^(−dt/τ))) (SensorNoise.hpp's exact
-/// discretisation).
-core::Vector6 driftStep(const core::Vector6& sigma, const core::Vector6& tau_s, double dt_s) {
-  core::Vector6 out;
-  for (int i = 0; i < core::kDof; ++i) {
-    out(i) = sigma(i) * std::sqrt(2.0 * (1.0 - std::exp(-dt_s / tau_s(i))));
-  }
-  return out;
 }
 
 /// One rule a candidate breaks: its kind ("phase margin", "noise rule 5 (rate)", …), how far (value/limit,
@@ -126,7 +122,7 @@ std::string summarise(const std::vector<Failure>& failures) {
   return out;
 }
 
-Candidate evaluate(const DesignInputs& in, const core::PseudoInverse& pinv, double omega_c) {
+Candidate evaluate(const DesignInputs& in, const VehicleLoop& vehicle, double omega_c) {
   Candidate c;
   GainDesign& d = c.design;
   const DesignRules& r = in.rules;
@@ -135,13 +131,16 @@ Candidate evaluate(const DesignInputs& in, const core::PseudoInverse& pinv, doub
   d.omega_c_design_rad_s = omega_c;
   d.lag_s = in.lag_s;
   d.dt_s = in.dt_s;
+  d.filter_cutoff_rad_s = in.filter_cutoff_rad_s;
+  d.filter_alpha = filterAlpha(in.filter_cutoff_rad_s, in.dt_s);
 
   // Steps 2–4, rounded as they go into the file.
   const double lambda = roundSignificant(r.lambda_ratio * omega_c, kLambdaDigits);
   const double f_gain = roundSignificant(r.integral_ratio * omega_c * kPaperKv_per_s / factor, kGainDigits);
   const double g_gain = roundSignificant(f_gain * kPaperG / kPaperF, kGainDigits);
   d.omega_i_rad_s = f_gain * factor / kPaperKv_per_s;
-  LoopParams loop{0.0, lambda, d.omega_i_rad_s, in.lag_s, in.dt_s};
+  const LoopParams loop{
+      0.0, lambda, d.omega_i_rad_s, in.lag_s, in.dt_s, in.filter_cutoff_rad_s, in.filter_cutoff_rad_s};
   d.s_over_m = roundSignificant(kpForCrossover_rad_s(loop, omega_c) / kPaperKv_per_s, kGainDigits);
   d.k_p_rad_s = d.s_over_m * kPaperKv_per_s;
 
@@ -155,44 +154,34 @@ Candidate evaluate(const DesignInputs& in, const core::PseudoInverse& pinv, doub
   p.f_gain = f_gain;
   p.g_gain = g_gain;
   p.adaptation_hold_shortfall = kAdaptationHoldShortfall;
+  p.filter_eta_cutoff_rad_s = core::Vector6::Constant(in.filter_cutoff_rad_s);
+  p.filter_nu_cutoff_rad_s = core::Vector6::Constant(in.filter_cutoff_rad_s);
   // kappa, kz, z_bound, weight_norm_limit, input_scale, init: NnControllerParams defaults = the paper's file.
 
-  // Step 5: the loop with the rounded values, worst DOF (S_i rounding moves K_P by ≤ 0.5 %).
+  // Step 5: the loop with the rounded values, worst DOF (S_i rounding moves K_P by ≤ 0.5 %), and rule 5:
+  // the evaluation of auv_tune check (ControllerCheck.hpp).
+  const ControllerCheck check = checkController(p, in.hidden_units, vehicle);
   d.phase_margin_nn_deg = 180.0;
   d.phase_margin_pd_deg = 180.0;
-  for (int i = 0; i < core::kDof; ++i) {
-    LoopParams nn{p.inertia_scale(i) / in.inertia(i) * p.kv(i), lambda, d.omega_i_rad_s, in.lag_s, in.dt_s};
-    LoopParams pd = nn;
-    pd.omega_i_rad_s = 0.0;
-    const double wc_nn = crossover_rad_s(nn);
-    const double wc_pd = crossover_rad_s(pd);
-    const double pm_nn = phaseMargin_deg(nn, wc_nn);
-    const double pm_pd = phaseMargin_deg(pd, wc_pd);
-    if (pm_nn < d.phase_margin_nn_deg) {
-      d.phase_margin_nn_deg = pm_nn;
-      d.omega_c_nn_rad_s = wc_nn;
+  d.pd_margin_ceiling_deg = 180.0;
+  for (const DofCheck& dof : check.dof) {
+    if (dof.phase_margin_nn_deg < d.phase_margin_nn_deg) {
+      d.phase_margin_nn_deg = dof.phase_margin_nn_deg;
+      d.omega_c_nn_rad_s = dof.omega_c_nn_rad_s;
+      d.filter_phase_deg = dof.filter_phase_deg;
     }
-    if (pm_pd < d.phase_margin_pd_deg) {
-      d.phase_margin_pd_deg = pm_pd;
-      d.omega_c_pd_rad_s = wc_pd;
+    if (dof.phase_margin_pd_deg < d.phase_margin_pd_deg) {
+      d.phase_margin_pd_deg = dof.phase_margin_pd_deg;
+      d.omega_c_pd_rad_s = dof.omega_c_pd_rad_s;
     }
+    d.lag_bound = std::max(d.lag_bound, dof.lag_bound);
+    d.bound_lag_s = dof.bound_lag_s;
+    d.pd_margin_ceiling_deg = std::min(d.pd_margin_ceiling_deg, dof.pd_margin_ceiling_deg);
   }
-  const LoopParams nominal{d.k_p_rad_s, lambda, d.omega_i_rad_s, in.lag_s, in.dt_s};
-  d.lag_bound = lagBound(nominal);
-  d.pd_margin_ceiling_deg = pdMarginCeiling_deg(nominal);
-
-  // Rule 5.
-  const NavigationNoise& n = in.noise;
-  const core::Vector6 eta_step = driftStep(n.eta_drift_sigma, n.eta_drift_tau_s, in.dt_s);
-  const core::Vector6 nu_step = driftStep(n.nu_drift_sigma, n.nu_drift_tau_s, in.dt_s);
-  core::Vector6 tau_step;
-  for (int i = 0; i < core::kDof; ++i) {
-    const double gain = p.inertia_scale(i) * p.kv(i);  // [N s/m, N m s/rad]
-    d.sigma_r(i) = std::hypot(n.nu_sigma(i), lambda * n.eta_sigma(i));
-    d.sigma_tau(i) = gain * d.sigma_r(i);
-    tau_step(i) = gain * std::hypot(nu_step(i), lambda * eta_step(i));
-  }
-  d.noise = checkNoise(in.layout, in.thruster_names, pinv, in.dt_s, d.sigma_tau, tau_step);
+  d.wrench = check.wrench;
+  d.sigma_r = check.wrench.sigma_r;
+  d.sigma_tau = check.wrench.sigma_tau;
+  d.noise = check.noise;
 
   if (d.phase_margin_nn_deg < r.min_phase_margin_deg) {
     c.failures.push_back({"phase margin", r.min_phase_margin_deg / std::max(d.phase_margin_nn_deg, 1e-9),
@@ -219,10 +208,6 @@ Candidate evaluate(const DesignInputs& in, const core::PseudoInverse& pinv, doub
 
 }  // namespace
 
-double integralFactor(int hidden_units) {
-  return 1.0 + static_cast<double>(hidden_units) / 4.0;
-}
-
 DesignOutcome designGains(const DesignInputs& in) {
   DesignOutcome out;
   if (std::string bad = checkInputs(in); !bad.empty()) {
@@ -230,14 +215,15 @@ DesignOutcome designGains(const DesignInputs& in) {
     out.message = std::move(bad);
     return out;
   }
-  const core::EffectivenessMatrix b = core::buildEffectiveness(in.layout);
-  core::ThrusterVector inv_sqrt_w = core::ThrusterVector::Ones();
-  for (int j = 0; j < in.layout.count; ++j) {
-    inv_sqrt_w(j) = 1.0 / std::sqrt(in.allocation_weights(j));
-  }
-  core::PseudoInverse pinv = core::PseudoInverse::Zero();
-  const int rank =
-      core::weightedPseudoInverse(b, inv_sqrt_w, core::firstThrustersMask(in.layout.count), pinv);
+  VehicleLoop vehicle;
+  vehicle.inertia = in.inertia;
+  vehicle.layout = in.layout;
+  vehicle.thruster_names = in.thruster_names;
+  vehicle.dt_s = in.dt_s;
+  vehicle.lag_s = in.lag_s;
+  vehicle.noise = in.noise;
+  vehicle.min_phase_margin_deg = in.rules.min_phase_margin_deg;
+  const int rank = allocatorPseudoInverse(in.layout, in.allocation_weights, vehicle.pinv);
   if (rank < core::kDof) {
     out.status = DesignStatus::kBadInput;
     out.message = "thrusters: the effectiveness matrix has rank " + std::to_string(rank) + " < 6";
@@ -261,7 +247,7 @@ DesignOutcome designGains(const DesignInputs& in) {
     if (omega_c < r.min_crossover_rad_s) {
       break;
     }
-    Candidate c = evaluate(in, pinv, omega_c);
+    Candidate c = evaluate(in, vehicle, omega_c);
     if (c.failures.empty()) {
       if (!last_failures.empty() && last_rejected_rad_s < cap) {
         limitations.push_back({last_rejected_rad_s, summarise(last_failures) + " (last candidate rejected)"});

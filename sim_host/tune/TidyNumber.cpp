@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
+#include <cstdlib>
 
 namespace auv::tune {
 
@@ -28,9 +29,14 @@ double roundSignificant(double value, int digits) {
   double rounded = std::round(value / unit) * unit;
   // Rounding up can carry into the next decade (9.996 → 10.0); the unit stays right either way.
   if (std::fabs(rounded) < kZeroBelow) {
-    rounded = 0.0;
+    return 0.0;
   }
-  return rounded;
+  // rounded·unit is within an ulp of the decimal; the double a reader parses from the decimal text is the
+  // nearest one to it. Return that one, so a value read back from the file is bit-identical (0.69, not
+  // 0.69 + 1 ulp).
+  std::array<char, 64> buffer{};
+  (void)std::snprintf(buffer.data(), buffer.size(), "%.*e", digits - 1, rounded);
+  return std::strtod(buffer.data(), nullptr);
 }
 
 std::string tidyText(double value, int digits) {

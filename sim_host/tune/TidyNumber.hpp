@@ -8,7 +8,8 @@
 
 namespace auv::tune {
 
-/// value rounded to `digits` significant digits (half away from zero); 0 stays 0. digits ≥ 1.
+/// value rounded to `digits` significant digits (half away from zero), as the double nearest to that decimal
+/// (what a TOML reader parses from tidyText); 0 stays 0. digits ≥ 1.
 [[nodiscard]] double roundSignificant(double value, int digits);
 
 /// The shortest decimal text of a value already rounded to ≤ `digits` significant digits, e.g.

@@ -49,8 +49,10 @@ void expectRoundTrip(const DesignInputs& in, const std::string& name) {
   EXPECT_EQ(p.init_v_range, d.params.init_v_range);
   EXPECT_EQ(p.init_w_range, d.params.init_w_range);
   EXPECT_EQ(p.seed, d.params.seed);
+  EXPECT_EQ(p.filter_eta_cutoff_rad_s, d.params.filter_eta_cutoff_rad_s);
+  EXPECT_EQ(p.filter_nu_cutoff_rad_s, d.params.filter_nu_cutoff_rad_s);
   // The reasoning is in the file: the derived numbers of docs/gain-design.md §3.
-  for (const char* needle : {"K_P = (S/M)·Kv", "NN: ω_c =", "PD: ω_c =", "φ_m =", "T·(Λ + ω_I)",
+  for (const char* needle : {"K_P = (S/M)·Kv", "NN: ω_c =", "PD: ω_c =", "φ_m =", "·(Λ + ω_I) =",
                              "rate window", "% of the", "ω_I ="}) {
     EXPECT_NE(text.find(needle), std::string::npos) << needle;
   }
@@ -60,6 +62,20 @@ void expectRoundTrip(const DesignInputs& in, const std::string& name) {
 
 TEST(ControllerToml, NpsAuvDesignLoadsAndRoundTrips) {
   expectRoundTrip(test::npsWithPaperNoise(0.1), "nps.toml");
+}
+
+TEST(ControllerToml, AFilteredDesignLoadsAndRoundTripsWithItsFilterAndReason) {
+  DesignInputs in = test::npsWithVehicleNoise(0.1);
+  in.filter_cutoff_rad_s = 40.0;
+  expectRoundTrip(in, "nps_f40.toml");
+  const DesignOutcome out = designGains(in);
+  ASSERT_EQ(out.status, DesignStatus::kOk) << out.message;
+  const std::string text = controllerToml(*out.design, in, {"npsauv", "t.toml", "noise", "auv_tune …"});
+  for (const char* needle :
+       {"[measurement_filter]", "eta_cutoff_rad_s = [40.0, 40.0", "nu_cutoff_rad_s = [40.0",
+        "Price: atan(ω_c/ω_f) = 3.94°", "its RMS × 0.141", "(1 + s/ω_f)"}) {
+    EXPECT_NE(text.find(needle), std::string::npos) << needle << "\n" << text;
+  }
 }
 
 TEST(ControllerToml, BlueRov2HeavyDesignLoadsAndRoundTrips) {

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
 #include <string>
 
 #include "TuneTestSupport.hpp"
@@ -113,6 +115,49 @@ TEST(GainDesign, DriftAddsToTheTickChange) {
   EXPECT_GT(drift.noise[0].tick_change_n, white.noise[0].tick_change_n);
   EXPECT_DOUBLE_EQ(drift.noise[0].sigma_n,
                    white.noise[0].sigma_n);  // the range check sees the white part only
+}
+
+TEST(GainDesign, AMeasurementFilterCostsCrossoverAndQuietsTheNoise) {
+  // The vehicle scenario's jitter (config/scenarios/npsauv_vehicle_current_noise.toml): without a filter
+  // rule 5 holds ω_c near 3 rad/s; with 40 rad/s the filter's atan(ω_c/ω_f) does, and the noise falls to
+  // ≈ 1 % of the windows; 20 rad/s costs more phase, so ω_c is lower still.
+  DesignInputs in = test::npsWithVehicleNoise(0.1);
+  const GainDesign none = designOrFail(in);
+  in.filter_cutoff_rad_s = 40.0;
+  const GainDesign f40 = designOrFail(in);
+  in.filter_cutoff_rad_s = 20.0;
+  const GainDesign f20 = designOrFail(in);
+  EXPECT_NE(none.limitations.back().reason.find("noise rule 5 (rate)"), std::string::npos);
+  EXPECT_NE(f40.limitations.back().reason.find("phase margin"), std::string::npos);
+  EXPECT_LT(f20.omega_c_nn_rad_s, f40.omega_c_nn_rad_s);
+  for (const GainDesign* d : {&f40, &f20}) {
+    EXPECT_GE(d->phase_margin_nn_deg, 45.0);
+    EXPECT_LT(d->phase_margin_nn_deg, 46.0);
+    EXPECT_NEAR(d->filter_phase_deg,
+                180.0 / std::numbers::pi * std::atan(d->omega_c_nn_rad_s / d->filter_cutoff_rad_s), 1e-9);
+    EXPECT_DOUBLE_EQ(d->params.filter_eta_cutoff_rad_s(0), d->filter_cutoff_rad_s);
+    EXPECT_DOUBLE_EQ(d->params.filter_nu_cutoff_rad_s(5), d->filter_cutoff_rad_s);
+    for (const ThrusterNoise& t : d->noise) {
+      EXPECT_LT(t.tick_change_n, 0.01 * t.rate_window_n) << t.name;
+    }
+  }
+  EXPECT_NEAR(f40.omega_c_nn_rad_s, 2.76, 0.03);
+  EXPECT_NEAR(f40.filter_alpha, 1.0 - std::exp(-0.04), 1e-15);
+  // The RMS the range check sees: × √(α/(2 − α)) = 0.141 against the unfiltered σ_r.
+  EXPECT_NEAR(f40.sigma_r(0) / f40.wrench.sigma_r_unfiltered(0), 0.1414, 0.0005);
+  EXPECT_DOUBLE_EQ(none.params.filter_eta_cutoff_rad_s(0), 0.0);
+}
+
+TEST(GainDesign, TheUsersPhaseMarginBudgetMovesTheCrossover) {
+  DesignInputs in = test::npsWithVehicleNoise(0.1);
+  in.filter_cutoff_rad_s = 40.0;
+  in.rules.min_phase_margin_deg = 37.0;
+  const GainDesign d = designOrFail(in);
+  EXPECT_GE(d.phase_margin_nn_deg, 37.0);
+  EXPECT_LT(d.phase_margin_nn_deg, 38.0);
+  EXPECT_GT(d.omega_c_nn_rad_s, 3.5);  // near the hand file's 4.2 rad/s
+  in.rules.min_phase_margin_deg = 95.0;
+  EXPECT_EQ(designGains(in).status, DesignStatus::kBadInput);
 }
 
 TEST(GainDesign, BlueRov2HeavyAtT200Lag) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 namespace auv::tune {
 namespace {
@@ -64,6 +65,51 @@ TEST(LoopMargin, HardBoundsOfSection111) {
   EXPECT_NEAR(lagBound(shipped), 1.0, 0.01);
   const LoopParams pd{kShippedKp, kShippedLambda, 0.0, 0.1, kDt_s};
   EXPECT_NEAR(pdMarginCeiling_deg(pd), 19.5, 0.05);
+}
+
+TEST(LoopMargin, TheVehicleFileWithItsFilterHas37DegreesAsSection121Says) {
+  // config/controller/npsauv_vehicle.toml: ctl_rule.toml's gains and a 40 rad/s filter on η and ν;
+  // docs/nn-controller.md §12.1: 37° (NN) and 48° (PD) with the filter, atan(4.2/40) = 6° at ω_c.
+  const LoopParams nn{0.02 * 220.0, 1.0, 10.9 * 16.0 / 220.0, 0.1, kDt_s, 40.0, 40.0};
+  const double wc = crossover_rad_s(nn);
+  EXPECT_NEAR(phaseMargin_deg(nn, wc), 37.0, 0.5);
+  LoopParams unfiltered = nn;
+  unfiltered.eta_cutoff_rad_s = 0.0;
+  unfiltered.nu_cutoff_rad_s = 0.0;
+  EXPECT_NEAR(phaseMargin_deg(unfiltered, wc) - phaseMargin_deg(nn, wc),
+              180.0 / std::numbers::pi * std::atan(wc / 40.0), 1e-9);
+  EXPECT_NEAR(phaseMargin_deg(unfiltered, crossover_rad_s(unfiltered)), 43.0, 0.5);
+  LoopParams pd = nn;
+  pd.omega_i_rad_s = 0.0;
+  EXPECT_NEAR(phaseMargin_deg(pd, crossover_rad_s(pd)), 48.0, 0.5);
+  // The filter's magnitude: |L| falls by √(1 + (ω/ω_f)²), so the crossover moves down a little.
+  EXPECT_NEAR(nn.k_p_rad_s * loopGainPerKp(nn, wc), 1.0, 1e-9);
+  EXPECT_NEAR(loopGainPerKp(unfiltered, wc) / loopGainPerKp(nn, wc), std::hypot(1.0, wc / 40.0), 1e-12);
+  EXPECT_LT(wc, crossover_rad_s(unfiltered));
+  // Hard bounds with the filter: T_b = T + 1/ω_f.
+  EXPECT_NEAR(boundLag_s(nn), 0.125, 1e-12);
+  EXPECT_NEAR(lagBound(nn), 0.125 * (1.0 + 10.9 * 16.0 / 220.0), 1e-12);
+}
+
+TEST(LoopMargin, DifferentEtaAndNuCutoffsUseTheGeneralLeadTerm) {
+  // Nearly equal cutoffs through the general (complex) path give the single-cutoff figures.
+  const LoopParams same{4.4, 1.0, 0.79, 0.1, kDt_s, 40.0, 40.0};
+  LoopParams near = same;
+  near.nu_cutoff_rad_s = 40.0 * (1.0 + 1e-12);
+  const double wc = crossover_rad_s(same);
+  EXPECT_NEAR(crossover_rad_s(near), wc, 1e-9);
+  EXPECT_NEAR(phaseMargin_deg(near, wc), phaseMargin_deg(same, wc), 1e-9);
+  // Filtering only the position costs less phase than filtering both, filtering only the velocity more
+  // than filtering nothing.
+  LoopParams eta_only = same;
+  eta_only.nu_cutoff_rad_s = 0.0;
+  LoopParams none = same;
+  none.eta_cutoff_rad_s = 0.0;
+  none.nu_cutoff_rad_s = 0.0;
+  const double pm_eta_only = phaseMargin_deg(eta_only, crossover_rad_s(eta_only));
+  EXPECT_GT(pm_eta_only, phaseMargin_deg(same, wc));
+  EXPECT_LT(pm_eta_only, phaseMargin_deg(none, crossover_rad_s(none)));
+  EXPECT_DOUBLE_EQ(boundLag_s(eta_only), 0.1);  // T alone when the cutoffs differ
 }
 
 }  // namespace

@@ -36,8 +36,8 @@ TEST(NoiseCheck, ShippedGainsGiveTheFiguresOfSection113) {
   for (int i = 0; i < core::kDof; ++i) {
     EXPECT_NEAR(s.sigma_tau(i), expected_tau[i], 0.01 * expected_tau[i] + 0.5) << "DOF " << i;
   }
-  const std::vector<ThrusterNoise> n =
-      checkNoise(s.in.layout, s.in.thruster_names, s.pinv, s.in.dt_s, s.sigma_tau, core::Vector6::Zero());
+  const std::vector<ThrusterNoise> n = checkNoise(s.in.layout, s.in.thruster_names, s.pinv, s.in.dt_s,
+                                                  s.sigma_tau, std::sqrt(2.0) * s.sigma_tau);
   ASSERT_EQ(n.size(), 8U);
   // 166 N per surge, 267 N per lateral, 333 N per vertical thruster; √2σ = 235, 377, 470 N against windows of
   // 64.8, 86.4, 126 N: every thruster fails the rate rule; 3σ is 35–42 % of the reverse limits: range fails
@@ -62,12 +62,12 @@ TEST(NoiseCheck, ATenthOfTheNoisePassesAndAnUnlimitedRateAlwaysPasses) {
   Shipped s;
   s.in.layout.thrusters[0].rate_limit_n_per_s = 0.0;  // no rate limit on T1
   const std::vector<ThrusterNoise> n = checkNoise(s.in.layout, s.in.thruster_names, s.pinv, s.in.dt_s,
-                                                  0.01 * s.sigma_tau, core::Vector6::Zero());
+                                                  0.01 * s.sigma_tau, 0.01 * std::sqrt(2.0) * s.sigma_tau);
   for (const ThrusterNoise& t : n) {
     EXPECT_TRUE(t.rate_ok && t.range_ok) << t.name;
   }
-  const std::vector<ThrusterNoise> loud =
-      checkNoise(s.in.layout, s.in.thruster_names, s.pinv, s.in.dt_s, s.sigma_tau, core::Vector6::Zero());
+  const std::vector<ThrusterNoise> loud = checkNoise(s.in.layout, s.in.thruster_names, s.pinv, s.in.dt_s,
+                                                     s.sigma_tau, std::sqrt(2.0) * s.sigma_tau);
   EXPECT_TRUE(loud[0].rate_ok);   // unlimited
   EXPECT_FALSE(loud[1].rate_ok);  // same noise, 64.8 N window
 }

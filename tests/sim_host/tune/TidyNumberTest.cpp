@@ -12,6 +12,9 @@ TEST(TidyNumber, RoundsToSignificantDigits) {
   EXPECT_DOUBLE_EQ(roundSignificant(9.996, 3), 10.0);
   EXPECT_DOUBLE_EQ(roundSignificant(-0.8751, 2), -0.88);
   EXPECT_DOUBLE_EQ(roundSignificant(0.0, 3), 0.0);
+  // Bit for bit the double a reader parses from the text (0.69 = 0.25 × 2.76 was 1 ulp off before).
+  EXPECT_EQ(roundSignificant(0.25 * 2.76, 2), 0.69);
+  EXPECT_EQ(roundSignificant(0.0124 * 6023.3, 3), 74.7);
 }
 
 TEST(TidyNumber, TextIsDecimalWithAPoint) {

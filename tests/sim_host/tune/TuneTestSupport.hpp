@@ -48,4 +48,28 @@ inline DesignInputs npsWithPaperNoise(double lag_s) {
   return in;
 }
 
+/// The NPS AUV II at lag T with the noise of config/scenarios/npsauv_vehicle_current_noise.toml (white and
+/// drift), the scenario of config/controller/npsauv_vehicle.toml.
+inline DesignInputs npsWithVehicleNoise(double lag_s) {
+  DesignInputs in = vehicleInputs(true, "vehicles/npsauv_thrusters.toml", lag_s);
+  std::vector<config::ConfigError> errors;
+  readScenarioNoise(configPath("scenarios/npsauv_vehicle_current_noise.toml"), in.noise, errors);
+  EXPECT_TRUE(errors.empty()) << config::formatErrors(errors);
+  return in;
+}
+
+/// The vehicle of `in` as auv_tune check sees it.
+inline VehicleLoop vehicleLoopOf(const DesignInputs& in) {
+  VehicleLoop v;
+  v.inertia = in.inertia;
+  v.layout = in.layout;
+  v.thruster_names = in.thruster_names;
+  v.dt_s = in.dt_s;
+  v.lag_s = in.lag_s;
+  v.noise = in.noise;
+  v.min_phase_margin_deg = in.rules.min_phase_margin_deg;
+  EXPECT_EQ(allocatorPseudoInverse(in.layout, in.allocation_weights, v.pinv), core::kDof);
+  return v;
+}
+
 }  // namespace auv::tune::test

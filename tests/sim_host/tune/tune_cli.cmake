@@ -1,5 +1,7 @@
-# tune_cli.cmake — auv_tune's command line (docs/gain-design.md §4): a design prints a controller file and
-# exits 0; a bad thruster file exits 2 naming file, key and reason; no safe design exits 3 naming the rule.
+# tune_cli.cmake — auv_tune's command line (docs/gain-design.md §4, §5): a design prints a controller file and
+# exits 0; a bad thruster file exits 2 naming file, key and reason; no safe design exits 3 naming the rule;
+# auv_tune check exits 3 on the paper's gains and on the vehicle file at a 45° budget, 0 at 35°, 2 on a bad
+# controller file.
 #   cmake -DTUNE=<auv_tune> -DSOURCE=<repo> -DWORK=<dir> [-DEMULATOR=...] -P tune_cli.cmake
 cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE ${WORK})
@@ -56,4 +58,40 @@ execute_process(COMMAND ${EMULATOR} ${TUNE} ${nps} --eta-sigma 0.05 0.05 0.05 0.
 if(NOT rc EQUAL 3 OR NOT err MATCHES "no safe design.*noise rule 5")
   message(FATAL_ERROR "auv_tune with absurd noise: expected exit 3 naming rule 5, got ${rc}\n${err}")
 endif()
-message(STATUS "auv_tune: exit 0, 2, 2, 2, 3 as documented")
+# check: the paper's gains at T = 0.1 s fail (docs/nn-controller.md §11.2).
+set(check check --vehicle npsauv --thrusters ${SOURCE}/config/vehicles/npsauv_thrusters.toml --lag-s 0.1
+    --scenario ${SOURCE}/config/scenarios/npsauv_vehicle_current_noise.toml)
+execute_process(COMMAND ${EMULATOR} ${TUNE} ${check} --controller ${SOURCE}/config/controller/npsauv_paper_normalised.toml
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 3 OR NOT out MATCHES "FAIL  NN phase margin φ_m = -5[0-9]" OR NOT out MATCHES "result: FAIL")
+  message(FATAL_ERROR "auv_tune check on the paper gains: expected exit 3 and a failed NN margin, got ${rc}\n${out}${err}")
+endif()
+# check: the vehicle file has 36.9° (NN) with its filter: fails 45°, passes 35°.
+execute_process(COMMAND ${EMULATOR} ${TUNE} ${check} --controller ${SOURCE}/config/controller/npsauv_vehicle.toml
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 3 OR NOT out MATCHES "FAIL  NN phase margin φ_m = 36.9° \\(needs ≥ 45.0°\\); the filter takes 6.02°")
+  message(FATAL_ERROR "auv_tune check on the vehicle file: expected exit 3 at 45°, got ${rc}\n${out}${err}")
+endif()
+execute_process(COMMAND ${EMULATOR} ${TUNE} ${check} --controller ${SOURCE}/config/controller/npsauv_vehicle.toml
+                        --min-phase-margin-deg 35
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "result: PASS \\(40 checks\\)" OR out MATCHES "FAIL")
+  message(FATAL_ERROR "auv_tune check on the vehicle file at 35°: expected exit 0, got ${rc}\n${out}${err}")
+endif()
+# check: a design written by the tool passes its own check (same noise: the paper scenario's).
+execute_process(COMMAND ${EMULATOR} ${TUNE} check ${nps} --controller ${WORK}/nps.toml
+                        --scenario ${SOURCE}/config/scenarios/npsauv_paper_current_noise.toml
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "auv_tune check on its own design: expected exit 0, got ${rc}\n${out}")
+endif()
+# check: a bad controller file exits 2 naming file and key.
+file(READ ${SOURCE}/config/controller/npsauv_vehicle.toml controller)
+string(REPLACE "f_gain = 10.9" "f_gain = -10.9" controller "${controller}")
+file(WRITE ${WORK}/bad_controller.toml "${controller}")
+execute_process(COMMAND ${EMULATOR} ${TUNE} ${check} --controller ${WORK}/bad_controller.toml
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "bad_controller.toml: tuning.f_gain" OR NOT out STREQUAL "")
+  message(FATAL_ERROR "auv_tune check on a bad controller file: expected exit 2 naming file and key, got ${rc}\n${err}")
+endif()
+message(STATUS "auv_tune: exit 0, 2, 2, 2, 3; check 3, 3, 0, 0, 2 as documented")
