@@ -15,7 +15,7 @@ namespace auv::tune {
 
 namespace {
 
-constexpr int kGainDigits = 3;    // significant digits of every gain in the file (docs/gain-design.md §3)
+constexpr int kGainDigits = 3;    // significant digits of every gain in the file (docs/gain-design.md §4)
 constexpr int kLambdaDigits = 2;  // Λ: a tidy value
 /// The anti-windup hold of config/controller/npsauv_paper_normalised.toml (measured there; rule 6 says it
 /// only bounds a limit cycle, so the design must not rely on it).

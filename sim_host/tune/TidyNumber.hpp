@@ -1,5 +1,5 @@
 // TidyNumber.hpp — rounding to significant digits and the one text form of a number in auv_tune's output,
-// so the generated controller file is deterministic and tidy (docs/gain-design.md §3): 3 significant digits
+// so the generated controller file is deterministic and tidy (docs/gain-design.md §4): 3 significant digits
 // for gains, 2 for Λ, decimal notation (no exponent) with at least one digit after the point, which TOML
 // reads as a float.
 #pragma once

@@ -51,7 +51,7 @@ void expectRoundTrip(const DesignInputs& in, const std::string& name) {
   EXPECT_EQ(p.seed, d.params.seed);
   EXPECT_EQ(p.filter_eta_cutoff_rad_s, d.params.filter_eta_cutoff_rad_s);
   EXPECT_EQ(p.filter_nu_cutoff_rad_s, d.params.filter_nu_cutoff_rad_s);
-  // The reasoning is in the file: the derived numbers of docs/gain-design.md §3.
+  // The reasoning is in the file: the derived numbers of docs/gain-design.md §4.
   for (const char* needle : {"K_P = (S/M)·Kv", "NN: ω_c =", "PD: ω_c =", "φ_m =", "·(Λ + ω_I) =",
                              "rate window", "% of the", "ω_I ="}) {
     EXPECT_NE(text.find(needle), std::string::npos) << needle;

@@ -1,4 +1,4 @@
-# tune_cli.cmake — auv_tune's command line (docs/gain-design.md §4, §5): a design prints a controller file and
+# tune_cli.cmake — auv_tune's command line (docs/gain-design.md §5, §6): a design prints a controller file and
 # exits 0; a bad thruster file exits 2 naming file, key and reason; no safe design exits 3 naming the rule;
 # auv_tune check exits 3 on the paper's gains and on the vehicle file at a 45° budget, 0 at 35°, 2 on a bad
 # controller file.
