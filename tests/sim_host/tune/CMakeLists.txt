@@ -8,3 +8,10 @@ add_test(NAME TuneCli.ExitCodesAndMessages
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tune_cli "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/tune_cli.cmake)
 set_tests_properties(TuneCli.ExitCodesAndMessages PROPERTIES LABELS unit TIMEOUT 60)
+
+# The shipped vehicle controller is the tool's design and passes the tool's check (vehicle_file.cmake).
+add_test(NAME TuneCli.TheShippedVehicleFileIsTheToolsDesign
+  COMMAND ${CMAKE_COMMAND} -DTUNE=$<TARGET_FILE:auv_tune> -DSOURCE=${PROJECT_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/vehicle_file "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/vehicle_file.cmake)
+set_tests_properties(TuneCli.TheShippedVehicleFileIsTheToolsDesign PROPERTIES LABELS unit TIMEOUT 60)
