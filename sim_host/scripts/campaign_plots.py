@@ -98,9 +98,17 @@ def main():
 
     if args.map_x and args.map_y:
         fig, ax = plt.subplots(figsize=(7.5, 6))
+        # A column with few values (fault: 0/1) gets a small fixed spread so the points do not stack.
+        jitter = {}
+        for col in (args.map_x, args.map_y):
+            values = {number(r[col]) for r in rows}
+            span = (max(values) - min(values)) if values else 0.0
+            jitter[col] = 0.15 * (span or 1.0) if len(values) <= 3 else 0.0
         xs, ys, cs = [], [], []
         for i, r in enumerate(rows):
-            x, y = number(r[args.map_x]), number(r[args.map_y])
+            spread = (i * 0.6180339887498949) % 1.0 - 0.5  # golden-ratio sequence: deterministic
+            x = number(r[args.map_x]) + jitter[args.map_x] * spread
+            y = number(r[args.map_y]) + jitter[args.map_y] * spread
             if nn_div[i] and not pd_div[i]:
                 ax.scatter([x], [y], marker="x", color="red", s=50, zorder=3)
             elif pd_div[i]:

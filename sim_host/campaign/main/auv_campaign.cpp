@@ -166,6 +166,7 @@ std::string runPlots(const std::string& script, const fs::path& dir, const cm::C
     args.insert(args.end(), {"--map-x", f.correlations[0].variable, "--map-y", f.correlations[1].variable});
   }
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1U);
   for (std::string& a : args) {
     argv.push_back(a.data());
   }
