@@ -196,6 +196,23 @@ CampaignFigures summarize(const CampaignTable& table) {
     f.ratio_median[k] = percentile(ratio, 0.5);
     f.ratio_p95[k] = percentile(ratio, 0.95);
     f.nn_beats_pd[k] = static_cast<double>(beats) / static_cast<double>(f.draws);
+    // Against the navigation solution (tables written before these columns existed have none: NaN).
+    const std::vector<double> nn_nav = table.numbers(std::string("nn_rms_nav_") + kDof[k]);
+    const std::vector<double> pd_nav = table.numbers(std::string("pd_rms_nav_") + kDof[k]);
+    std::vector<double> ratio_nav;
+    std::size_t beats_nav = 0;
+    for (std::size_t i = 0; i < std::min(nn_nav.size(), pd_nav.size()); ++i) {
+      const bool nn_div = diverged[0][i] == 1.0;
+      const bool pd_div = diverged[1][i] == 1.0;
+      if (!nn_div && !pd_div && pd_nav[i] > 0.0) {
+        ratio_nav.push_back(nn_nav[i] / pd_nav[i]);
+      }
+      beats_nav += (!nn_div && (pd_div || nn_nav[i] < pd_nav[i])) ? 1U : 0U;
+    }
+    f.ratio_nav_median[k] = percentile(ratio_nav, 0.5);
+    f.ratio_nav_p95[k] = percentile(ratio_nav, 0.95);
+    f.nn_beats_pd_nav[k] =
+        nn_nav.empty() ? kNan : static_cast<double>(beats_nav) / static_cast<double>(f.draws);
   }
   for (std::size_t i = 0; i < f.draws; ++i) {
     const bool nn_div = diverged[0][i] == 1.0;
@@ -269,6 +286,13 @@ std::string summaryMarkdown(const CampaignFigures& f, const std::vector<std::str
   for (std::size_t k = 0; k < kDof.size(); ++k) {
     md << "| " << kDof[k] << " | " << f.ratio_n[k] << " | " << fixed(f.ratio_median[k], 3) << " | "
        << fixed(f.ratio_p95[k], 3) << " | " << percent(f.nn_beats_pd[k]) << " |\n";
+  }
+  md << "\n## The same against the navigation solution (the controller's part; docs/nn-controller.md §12.4)"
+        "\n\n";
+  md << "| DOF | median | p95 | NN beats PD |\n|---|---|---|---|\n";
+  for (std::size_t k = 0; k < kDof.size(); ++k) {
+    md << "| " << kDof[k] << " | " << fixed(f.ratio_nav_median[k], 3) << " | " << fixed(f.ratio_nav_p95[k], 3)
+       << " | " << percent(f.nn_beats_pd_nav[k]) << " |\n";
   }
   md << "\n## Divergence (the plant left its envelope; docs/simulator.md §7)\n\n";
   md << "| controller | diverged | share |\n|---|---|---|\n";

@@ -38,7 +38,12 @@ struct CampaignFigures {
   std::array<std::size_t, 6> ratio_n{};  //!< draws with a ratio, per DOF
   std::array<double, 6> ratio_median{};  //!< nn/pd RMS ratio, per DOF
   std::array<double, 6> ratio_p95{};
-  std::array<double, 6> nn_beats_pd{};     //!< share of all draws [0, 1]
+  std::array<double, 6> nn_beats_pd{};  //!< share of all draws [0, 1]
+  /// The same three figures for the error against the navigation solution (RunMetrics::rms_nav): the
+  /// controller's own part, without the navigation error that is common to every controller of a draw.
+  std::array<double, 6> ratio_nav_median{};
+  std::array<double, 6> ratio_nav_p95{};
+  std::array<double, 6> nn_beats_pd_nav{};
   std::array<double, 3> diverged_share{};  //!< nn, pd, ct [0, 1]
   std::array<std::size_t, 3> diverged_count{};
   /// Per controller (nn, pd, ct), the median over its non-diverged draws of the allocation columns

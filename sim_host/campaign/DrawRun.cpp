@@ -134,6 +134,9 @@ CsvRow toRow(const DrawResult& result) {
     for (std::size_t k = 0; k < kDofNames.size(); ++k) {
       row.number(p + "rms_" + kDofNames[k], o.metrics.rms[k]);
     }
+    for (std::size_t k = 0; k < kDofNames.size(); ++k) {
+      row.number(p + "rms_nav_" + kDofNames[k], o.metrics.rms_nav[k]);
+    }
     row.number(p + "saturation_fraction", o.metrics.saturation_fraction);
     addAllocationLimits(row, p, o.metrics);
     row.number(p + "z_norm_max", std::max(o.metrics.z_norm_max_first, o.metrics.z_norm_max_second));
