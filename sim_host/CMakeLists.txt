@@ -8,6 +8,11 @@ auv_glob_library(auv_sim_models
 # Tools may use CLI11 for their command line.
 find_package(CLI11 REQUIRED)
 file(GLOB AUV_SIM_TOOLS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)
+# The design and campaign tools (auv_tune, auv_campaign) are host tools: nothing on the vehicle computer runs
+# them, so the cross builds (whose time is CI's, docs/vehicle-computer.md) leave them out.
+if(CMAKE_CROSSCOMPILING)
+  list(FILTER AUV_SIM_TOOLS EXCLUDE REGEX "/auv_tune\\.cpp$")
+endif()
 foreach(tool_src IN LISTS AUV_SIM_TOOLS)
   get_filename_component(tool_name ${tool_src} NAME_WE)
   add_executable(${tool_name} ${tool_src})
@@ -16,11 +21,15 @@ endforeach()
 
 # auv_tune (gain design, docs/gain-design.md): its library sim_host/tune and the config loaders it reads the
 # thruster and scenario files with.
-add_subdirectory(tune)
-target_link_libraries(auv_tune PRIVATE auv_tune_lib auv_config)
+if(NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(tune)
+  target_link_libraries(auv_tune PRIVATE auv_tune_lib auv_config)
+endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/offline/CMakeLists.txt)
   add_subdirectory(offline)
 endif()
 add_subdirectory(can)  # auv_sim: the plant on SocketCAN (after offline/: it reuses auv_offline_lib)
-add_subdirectory(campaign)  # auv_campaign: Monte-Carlo over plant mismatch (docs/campaign.md)
+if(NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(campaign)  # auv_campaign: Monte-Carlo over plant mismatch (docs/campaign.md)
+endif()

@@ -68,7 +68,9 @@ endif()
 auv_add_gtests(DIR ${CMAKE_CURRENT_SOURCE_DIR}/sim_host/plant LIBS auv_sim_models)
 auv_add_gtests(DIR ${CMAKE_CURRENT_SOURCE_DIR}/sim_host/thruster LIBS auv_sim_models)
 auv_add_gtests(DIR ${CMAKE_CURRENT_SOURCE_DIR}/sim_host/env LIBS auv_sim_models)
-add_subdirectory(sim_host/tune)  # gain design (auv_tune): library tests and its command line
+if(TARGET auv_tune_lib)  # host builds only (sim_host/CMakeLists.txt)
+  add_subdirectory(sim_host/tune)  # gain design (auv_tune): library tests and its command line
+endif()
 add_subdirectory(m7)  # host half of the bare-metal M7 image comparison (docs/m7-image.md)
 
 # Folders with their own rules (scripts, CLI tests, closed loop) add a CMakeLists.txt.

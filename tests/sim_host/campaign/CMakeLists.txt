@@ -1,5 +1,9 @@
 # The Monte-Carlo campaign (docs/campaign.md): the mismatch on the models and the draws (unit), the
-# [mismatch] scenario table on the closed loop and the auv_campaign command line (closedloop).
+# [mismatch] scenario table on the closed loop and the auv_campaign command line (closedloop). Host builds
+# only, like auv_campaign itself (sim_host/CMakeLists.txt).
+if(NOT TARGET auv_campaign_lib)
+  return()
+endif()
 foreach(name PlantMismatchTest CampaignDrawTest MismatchScenarioTest)
   add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
   target_link_libraries(${name} PRIVATE auv_campaign_lib GTest::gtest GTest::gtest_main auv_warnings)
