@@ -1,16 +1,63 @@
 // CoreBench.cpp — cost of one control period on this machine: NN step (forward + update), allocation for
-// 8 thrusters (free and saturated), and the whole core step. Run: `make bench` (never a test assertion).
+// 8 thrusters (free and saturated), and the whole core step; the NN step's GFLOP/s next to the machine's
+// double-precision peak measured in the same run (PeakFlops.hpp). Run: `make bench` (never a test
+// assertion). These are medians of many steps; the tail of the core step is auv_core_tail's
+// (docs/benchmarks.md §2).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdint>
 
+#include "PeakFlops.hpp"
 #include "TestLayouts.hpp"
 #include "allocation/AllocationTestLayouts.hpp"
 #include "core/ControlCore.hpp"
 #include "core/allocation/ThrustCurve.hpp"
+#include "core/nn/NnParams.hpp"
 
 namespace auv::core {
 namespace {
+
+// Floating-point operations of one NN-mode NnController::step (firmware/core/nn/NnController.cpp), counted
+// from the dimensions: n̄ = kNnInputsBar = 31 inputs incl. bias, N_h = kNnHidden = 60, N̄_h = 61 incl. bias,
+// m = kDof = 6. A dot product of length n is n multiplies + (n − 1) adds = 2n − 1; a multiply-add is 2.
+// exp (60), sin/cos (6), remainder (2) and sqrt (3) are not counted, so GFLOP/s is a lower bound of the work.
+constexpr std::int64_t dotFlops(std::int64_t n) {
+  return 2 * n - 1;
+}
+constexpr std::int64_t kXb = kNnInputsBar;  // n̄ = 31
+constexpr std::int64_t kH = kNnHidden;      // N_h = 60
+constexpr std::int64_t kHb = kNnHiddenBar;  // N̄_h = 61
+constexpr std::int64_t kM = kDof;           // m = 6
+constexpr std::int64_t kNnForwardFlops = 30  // J(η): the 3×3 rotation (~22) and the Euler-rate transform (~8)
+                                         + kM * dotFlops(kM)  // η̇ = J(η)ν, 6×6 product: 66
+                                         + 4 * kM  // e = ηd − η, ė = η̇d − η̇, r = ė + Λ⊙e: 24
+                                         + (kXb - 1)           // x ⊙ input_scale: 30
+                                         + kH * dotFlops(kXb)  // z = V̂ᵀx̄: 60·61 = 3 660
+                                         + 3 * kH  // σ = 1/(1 + e^(−z)): negate, add, divide: 180
+                                         + kM * dotFlops(kHb)  // f̂ = Ŵᵀσ̄: 6·121 = 726
+                                         + 3       // Kz(‖Ẑ‖_F + Z_B) from the cached squared norms
+                                         + 5 * kM  // τ_η = s ⊙ (f̂ + Kv⊙r + k·r): 30
+                                         + kM * dotFlops(kM)  // τ = Jᵀτ_η: 66
+                                         + kM;        // nn_output = s ⊙ f̂: 6      → forward 4 821
+constexpr std::int64_t kNnUpdateFlops = dotFlops(kM)  // ‖r‖: 11
+                                        + 8  // dt·f, dt·g, the two e-modification factors 1 − dt·κ·f·‖r‖
+                                        + kH * dotFlops(kM)  // Ŵ(rows 1..60)·r: 660
+                                        + 7 * kH  // σ′ = σ(1−σ), a = dt·f(σ − σ′z), b = dt·g·σ′⊙(Ŵr): 420
+                                        + 3 * kHb * kM        // Ŵ⁺ = keep·Ŵ + a rᵀ: 1 098
+                                        + 3 * kXb * kH        // V̂⁺ = keep·V̂ + x̄ bᵀ: 5 580
+                                        + dotFlops(kHb * kM)  // ‖Ŵ⁺‖_F²: 731
+                                        + dotFlops(kXb * kH)  // ‖V̂⁺‖_F²: 3 719
+                                        + 1;  // ‖Ŵ⁺‖² + ‖V̂⁺‖²           → update 12 228
+constexpr std::int64_t kNnStepFlops = kNnForwardFlops + kNnUpdateFlops;  // 17 049
+static_assert(kNnStepFlops == 17'049, "recount the flops when the NN dimensions change");
+
+/// Google Benchmark prints this as FLOPS=…/s (a rate over the CPU time of the loop).
+benchmark::Counter flopRate(const benchmark::State& state, std::int64_t flops_per_iteration) {
+  return benchmark::Counter(
+      static_cast<double>(flops_per_iteration) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate);
+}
 
 Measurement measurementAt(std::uint64_t tick) {
   const Scalar t = static_cast<Scalar>(tick) * 1e-3;
@@ -39,9 +86,12 @@ void controllerBench(benchmark::State& state, ControllerMode mode) {
   ReferenceSample ref;
   ref.eta_d << 1.0, 0.5, 0.2, 0.0, 0.0, 0.3;
   std::uint64_t tick = 0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the loop variable of Google Benchmark
     const ControllerOutput out = c.step(ref, measurementAt(tick++));
     benchmark::DoNotOptimize(out.tau_body.data());
+  }
+  if (mode == ControllerMode::kNn) {
+    state.counters["FLOPS"] = flopRate(state, kNnStepFlops);
   }
 }
 void BM_NnControllerStep(benchmark::State& state) {
@@ -64,7 +114,7 @@ void allocationBench(benchmark::State& state, Scalar scale,
   tau << 20.0, -10.0, 15.0, 1.0, -0.5, 2.0;
   tau *= scale;
   Scalar k = 0.0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the loop variable of Google Benchmark
     k += 1e-4;
     const AllocationResult r = a.allocate(tau * (1.0 + 0.01 * std::sin(k)));
     benchmark::DoNotOptimize(r.command.data());
@@ -92,7 +142,7 @@ BENCHMARK(BM_Allocation8T200Saturated);
 void BM_ThrustToCommandT200(benchmark::State& state) {
   const ThrusterParams p = test::blueRov2Heavy().thrusters[0];
   Scalar k = 0.0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the loop variable of Google Benchmark
     k += 1e-3;
     Scalar c = thrustToCommand(p, 45.0 * std::sin(k));
     benchmark::DoNotOptimize(c);
@@ -107,13 +157,35 @@ void BM_ControlCoreStep(benchmark::State& state) {
     return;
   }
   std::uint64_t tick = 0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the loop variable of Google Benchmark
     const CoreOutput& out = core.step(measurementAt(tick), tick);
     ++tick;
     benchmark::DoNotOptimize(out.allocation.command.data());
   }
 }
 BENCHMARK(BM_ControlCoreStep);
+
+// The floor: the machine's double-precision peak in this run (PeakFlops.hpp). BM_PeakDp/scalar is what the
+// core as built can reach (scalar Eigen, no FMA); build_simd the build's own vector width; avx2_fma and
+// avx512_fma what -march flags would allow (skipped where the CPU lacks them).
+void BM_PeakDp(benchmark::State& state, bench::PeakKernel kernel) {
+  if (!bench::peakKernelAvailable(kernel)) {
+    state.SkipWithError("not supported by this CPU or build");
+    return;
+  }
+  constexpr std::uint64_t kRounds = 10'000U;
+  std::uint64_t flops = 0U;
+  double sink = 0.0;
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the loop variable of Google Benchmark
+    flops += bench::runPeakKernel(kernel, kRounds, sink);
+    benchmark::DoNotOptimize(sink);
+  }
+  state.counters["FLOPS"] = benchmark::Counter(static_cast<double>(flops), benchmark::Counter::kIsRate);
+}
+BENCHMARK_CAPTURE(BM_PeakDp, scalar, bench::PeakKernel::kScalar);
+BENCHMARK_CAPTURE(BM_PeakDp, build_simd, bench::PeakKernel::kBuildSimd);
+BENCHMARK_CAPTURE(BM_PeakDp, avx2_fma, bench::PeakKernel::kAvx2Fma);
+BENCHMARK_CAPTURE(BM_PeakDp, avx512_fma, bench::PeakKernel::kAvx512Fma);
 
 }  // namespace
 }  // namespace auv::core

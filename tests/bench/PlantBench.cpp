@@ -30,7 +30,7 @@ void nuDotBench(benchmark::State& state, const PlantModel& plant) {
   CurrentSample c;
   c.mss = NpsCurrent{0.2, 0.7, 0.0};
   c.ned_m_s << 0.15, 0.13, 0.0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the loop variable of Google Benchmark
     const core::Vector6 d = plant.nuDot(eta, nu, tau, c);
     benchmark::DoNotOptimize(d.data());
     nu[0] += 1e-12;
@@ -58,7 +58,7 @@ void BM_NpsAuvRk4Step1ms(benchmark::State& state) {
     return dx;
   };
   double t = 0.0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the loop variable of Google Benchmark
     x = rk4Step(f, t, x, 1e-3);
     t += 1e-3;
     benchmark::DoNotOptimize(x.data());
@@ -99,7 +99,7 @@ void BM_OfflineTickNpsPaperNn(benchmark::State& state) {
     state.SkipWithError("the node did not arm");
     return;
   }
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the loop variable of Google Benchmark
     const std::uint64_t now_ns = k * 1'000'000U;
     const OfflineTick t = offlineTick(bus, sim, node, k, now_ns);
     benchmark::DoNotOptimize(&t.node);

@@ -6,7 +6,8 @@
 //          thread, RealtimeSetup) doing the firmware's real work each period: a synthetic navigation
 //          source publishes NavState on the in-process bus, the ControllerNode (supervisor + NN core +
 //          allocation, config/firmware/npsauv_paper.toml) answers. Reports the wake-up latency (woke −
-//          deadline) and the step time (read → step → write), overruns.
+//          deadline, <prefix>_loop.json, 1 µs bins) and the step time (read → step → write,
+//          <prefix>_step.json, 0.1 µs bins), overruns (in both files).
 //   e2e    (--e2e IF) end-to-end latency over SocketCAN: a peer thread sends NavState every interval, the
 //          firmware thread runs the lock-step loop (wait for a frame, step, send ThrusterCmd) and the peer
 //          timestamps the answer. Latency = kernel receive time of the answer − time the NavState was sent.
@@ -40,9 +41,13 @@ namespace {
 namespace lb = auv::hal::linux_backend;
 using auv::app::ControllerNode;
 
-constexpr std::size_t kBins = 10'000U;  //!< histogram 0 … 9999 µs; above that counts as overflow
+constexpr std::size_t kBins = 10'000U;  //!< histogram bins 0 … 9999; above that counts as overflow
 
+/// bin_ns wide bins: 1000 ns (cyclictest's µs bins) for latencies, 100 ns for the step time, whose median
+/// is a few µs (0 … 999.9 µs, overflow above).
 struct Histogram {
+  explicit Histogram(std::uint64_t bin_width_ns = 1000U) : bin_ns(bin_width_ns) {}
+  std::uint64_t bin_ns;
   std::array<std::uint64_t, kBins> bins{};
   std::uint64_t overflow = 0U;
   std::uint64_t count = 0U;
@@ -50,9 +55,9 @@ struct Histogram {
   std::uint64_t max_ns = 0U;
   double sum_ns = 0.0;
   void add(std::uint64_t ns) {
-    const std::uint64_t us = ns / 1000U;
-    if (us < kBins) {
-      ++bins[us];
+    const std::uint64_t bin = ns / bin_ns;
+    if (bin < kBins) {
+      ++bins[bin];
     } else {
       ++overflow;
     }
@@ -63,11 +68,12 @@ struct Histogram {
   }
 };
 
-/// JSON with cyclictest's field names (histogram keys in µs, min/avg/max in µs).
+/// JSON with cyclictest's field names (min/avg/max in µs). Histogram keys are bin indices of bin_ns
+/// ("bin_ns": 1000 is cyclictest's µs histogram; tests/bench/jitter/compare.py reads either).
 void writeJson(const std::string& path, const std::string& what, const Histogram& h, std::uint64_t overruns) {
   std::ofstream o(path);
   o << "{\n  \"source\": \"auv_jitter " << what << "\",\n  \"overruns\": " << overruns
-    << ",\n  \"thread\": {\n    \"0\": {\n      \"histogram\": {";
+    << ",\n  \"bin_ns\": " << h.bin_ns << ",\n  \"thread\": {\n    \"0\": {\n      \"histogram\": {";
   bool first = true;
   for (std::size_t i = 0; i < kBins; ++i) {
     if (h.bins[i] != 0U) {
@@ -75,8 +81,9 @@ void writeJson(const std::string& path, const std::string& what, const Histogram
       first = false;
     }
   }
-  o << "\n      },\n      \"cycles\": " << h.count << ",\n      \"min\": " << h.min_ns / 1000U
-    << ",\n      \"max\": " << h.max_ns / 1000U
+  o << "\n      },\n      \"cycles\": " << h.count
+    << ",\n      \"min\": " << (h.count == 0U ? 0.0 : static_cast<double>(h.min_ns) / 1000.0)
+    << ",\n      \"max\": " << static_cast<double>(h.max_ns) / 1000.0
     << ",\n      \"avg\": " << (h.count == 0U ? 0.0 : h.sum_ns / static_cast<double>(h.count) / 1000.0)
     << ",\n      \"overflow\": " << h.overflow << "\n    }\n  }\n}\n";
 }
@@ -115,8 +122,8 @@ struct LoopJob {
   const auv::config::FirmwareConfig* fw = nullptr;
   std::uint64_t cycles = 0U;
   std::uint64_t interval_ns = 1'000'000U;
-  Histogram wake;
-  Histogram step;
+  Histogram wake{1000U};
+  Histogram step{100U};
   std::uint64_t overruns = 0U;
   bool armed = false;
 };
@@ -146,10 +153,12 @@ void* loopJob(void* arg) {
     static_cast<void>(clock.sleepUntil(deadline));
     const std::uint64_t woke = clock.nowNs();
     bus.setTimeNs(woke);
-    if (k == 0)
+    if (k == 0) {
       sendOperator(peer, op_counter, auv::protocol::OperatorCommand::kDisarm);
-    if (k == 20)
+    }
+    if (k == 20) {
       sendOperator(peer, op_counter, auv::protocol::OperatorCommand::kArm);
+    }
     sendNav(peer, nav_counter, static_cast<std::uint32_t>(k));
     const auv::app::NodeTelemetry& t = node.tick(woke, timing);
     while (peer.receive(sink) == auv::hal::IoResult::kOk) {
@@ -230,10 +239,12 @@ void runE2e(E2eJob& job, const lb::RealtimeThreadOptions& rt) {
   const std::uint64_t warmup = 100U;
   for (std::uint64_t k = 0; k < job.cycles + warmup; ++k) {
     static_cast<void>(clock.sleepUntil(timer.deadline()));
-    if (k == 0)
+    if (k == 0) {
       sendOperator(peer, op_counter, auv::protocol::OperatorCommand::kDisarm);
-    if (k == 20)
+    }
+    if (k == 20) {
       sendOperator(peer, op_counter, auv::protocol::OperatorCommand::kArm);
+    }
     const std::uint64_t sent = clock.nowNs();
     sendNav(peer, nav_counter, static_cast<std::uint32_t>(k));
     // Wait for the answer with this NavTick (bounded: one interval).
@@ -267,19 +278,22 @@ void runE2e(E2eJob& job, const lb::RealtimeThreadOptions& rt) {
   job.ok = true;
 }
 
+/// Lower edge of the bin holding the p-quantile [µs]; the overflow edge when it lies above the histogram.
 double percentileUs(const Histogram& h, double p) {
   const auto target = static_cast<std::uint64_t>(std::ceil(p * static_cast<double>(h.count)));
   std::uint64_t seen = 0U;
+  const double bin_us = static_cast<double>(h.bin_ns) / 1000.0;
   for (std::size_t i = 0; i < kBins; ++i) {
     seen += h.bins[i];
-    if (seen >= target)
-      return static_cast<double>(i);
+    if (seen >= target) {
+      return static_cast<double>(i) * bin_us;
+    }
   }
-  return static_cast<double>(kBins);
+  return static_cast<double>(kBins) * bin_us;
 }
 
 void print(const char* what, const Histogram& h) {
-  std::printf("%-28s n=%-8llu min %7.1f  avg %7.1f  p50 %6.0f  p99 %6.0f  p99.9 %6.0f  max %8.1f µs\n", what,
+  std::printf("%-28s n=%-8llu min %7.1f  avg %7.1f  p50 %6.1f  p99 %6.1f  p99.9 %6.1f  max %8.1f µs\n", what,
               static_cast<unsigned long long>(h.count), static_cast<double>(h.min_ns) / 1000.0,
               h.count == 0U ? 0.0 : h.sum_ns / static_cast<double>(h.count) / 1000.0, percentileUs(h, 0.5),
               percentileUs(h, 0.99), percentileUs(h, 0.999), static_cast<double>(h.max_ns) / 1000.0);
@@ -287,7 +301,8 @@ void print(const char* what, const Histogram& h) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape): CLI11 and std::string may throw; that
+                                   // ends the program as intended
   CLI::App app{"auv_jitter: the firmware loop's wake-up latency and step time; end-to-end latency over CAN"};
   std::string config = std::string(AUV_CONFIG_DIR) + "/firmware/npsauv_paper.toml";
   std::string json_prefix = "jitter";
@@ -307,13 +322,15 @@ int main(int argc, char** argv) {
 
   auv::config::Loaded<auv::config::FirmwareConfig> fw = auv::config::loadFirmware(config);
   if (!fw.ok()) {
-    for (const auv::config::ConfigError& e : fw.errors)
+    for (const auv::config::ConfigError& e : fw.errors) {
       std::cerr << "error: " << e.message() << "\n";
+    }
     return 1;
   }
   const lb::RealtimeStepResult locked = lb::RealtimeSetup::lockMemory();
-  if (!locked.ok)
+  if (!locked.ok) {
     std::cerr << "warning: mlockall: " << locked.text() << "\n";
+  }
   lb::RealtimeThreadOptions rt;
   rt.fifo_priority = priority;
   rt.cpu = cpu;
@@ -327,10 +344,12 @@ int main(int argc, char** argv) {
     std::cerr << "auv_jitter: cannot start the loop thread: " << t.creation.text() << "\n";
     return 2;
   }
-  if (priority > 0 && !t.scheduling.ok)
+  if (priority > 0 && !t.scheduling.ok) {
     std::cerr << "warning: SCHED_FIFO: " << t.scheduling.text() << "\n";
-  if (cpu >= 0 && !t.affinity.ok)
+  }
+  if (cpu >= 0 && !t.affinity.ok) {
     std::cerr << "warning: affinity: " << t.affinity.text() << "\n";
+  }
   static_cast<void>(lb::RealtimeSetup::joinThread(t.thread));
   std::printf("auv_jitter: %llu cycles at %llu µs, SCHED_FIFO %d, node %s\n",
               static_cast<unsigned long long>(job->cycles), static_cast<unsigned long long>(interval_us),
@@ -339,7 +358,7 @@ int main(int argc, char** argv) {
   print("loop step (read-step-write)", job->step);
   std::printf("%-28s %llu\n", "loop overruns", static_cast<unsigned long long>(job->overruns));
   writeJson(json_prefix + "_loop.json", "loop wake-up latency", job->wake, job->overruns);
-  writeJson(json_prefix + "_step.json", "loop step time", job->step, 0U);
+  writeJson(json_prefix + "_step.json", "loop step time", job->step, job->overruns);
 
   if (!e2e_if.empty()) {
     auto e2e = std::make_unique<E2eJob>();
@@ -348,8 +367,9 @@ int main(int argc, char** argv) {
     e2e->interval_ns = interval_us * 1000U;
     e2e->cycles = job->cycles;
     runE2e(*e2e, rt);
-    if (!e2e->ok)
+    if (!e2e->ok) {
       return 2;
+    }
     print("e2e NavState -> ThrusterCmd", e2e->latency);
     std::printf("%-28s %llu\n", "e2e unanswered", static_cast<unsigned long long>(e2e->lost));
     writeJson(json_prefix + "_e2e.json", "end-to-end NavState to ThrusterCmd", e2e->latency, e2e->lost);
