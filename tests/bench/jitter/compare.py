@@ -4,7 +4,8 @@
 The directory holds what tests/bench/jitter/run.sh wrote, rounds interleaved A B A B …:
   round_<i>_loop.json        auv_jitter: the firmware loop's wake-up latency (1 µs bins)
   round_<i>_step.json        auv_jitter: the loop's step time, read → step → write (bin_ns, 0.1 µs)
-  round_<i>_cyclictest.json  cyclictest at the same interval and priority (1 µs bins)
+  round_<i>_cyclictest.json  cyclictest at the same interval and priority (1 µs bins; missing where it
+                             could not run: no SCHED_FIFO permission)
   e2e_e2e.json, e2e.backend  end-to-end NavState → ThrusterCmd over vcan ("host" or "uml"), when measured
 All have cyclictest's JSON shape (thread.0.histogram; auv_jitter adds bin_ns, default 1000).
 
@@ -66,8 +67,7 @@ def rounds_in(d):
         i = int(re.search(r"round_(\d+)_loop\.json$", p).group(1))
         c = os.path.join(d, f"round_{i}_cyclictest.json")
         s = os.path.join(d, f"round_{i}_step.json")
-        if os.path.exists(c):
-            found.append((i, p, c, s if os.path.exists(s) else None))
+        found.append((i, p, c if os.path.exists(c) else None, s if os.path.exists(s) else None))
     return sorted(found)
 
 
@@ -116,11 +116,11 @@ def main():
     d = sys.argv[1]
     rounds = rounds_in(d)
     if not rounds:
-        sys.exit(f"compare.py: no round_<i>_loop.json with its round_<i>_cyclictest.json in {d}")
+        sys.exit(f"compare.py: no round_<i>_loop.json in {d}")
     loop, cyc, step = [], [], []
     for i, lp, cp, sp in rounds:
         loop.append(load(lp))
-        cyc.append(load(cp))
+        cyc.append(load(cp) if cp else ({}, {f: math.nan for f in FIGURES}))
         step.append(load(sp) if sp else None)
 
     print(f"wake-up latency [µs], {len(rounds)} rounds interleaved (loop = auv_fw loop doing NN + allocation, "
@@ -134,7 +134,8 @@ def main():
     print(f"{'figure':8} {'loop median':>12} {'cyc median':>11} {'ratio median':>13} {'ratio range':>17}")
     for f in FIGURES:
         lm = statistics.median(s[f] for _, s in loop)
-        cm = statistics.median(s[f] for _, s in cyc)
+        cvals = [s[f] for _, s in cyc if not math.isnan(s[f])]
+        cm = statistics.median(cvals) if cvals else math.nan
         rs = [ratio(ls[f], cs[f]) for (_, ls), (_, cs) in zip(loop, cyc)]
         rs = [r for r in rs if not math.isnan(r)]
         if rs:
@@ -143,7 +144,9 @@ def main():
             rm, rr = f"{'-':>13}", f"{'-':>17}"
         print(f"{f:8} {fmt(lm, 12)} {fmt(cm, 11)} {rm} {rr:>17}")
     print("(ratio: loop/cyclictest of the same round, then the median and range over rounds; '-' where a "
-          "cyclictest figure is 0 µs)")
+          "cyclictest figure is 0 µs or missing)")
+    if any(cp is None for _, _, cp, _ in rounds):
+        print("warning: cyclictest is missing in some rounds (it could not run here): no comparison for them")
 
     have_step = [s for s in step if s]
     if have_step:
@@ -179,7 +182,7 @@ def main():
     print()
     plot(os.path.join(d, "jitter_latency.png"),
          [(f"auv_fw loop ({len(loop)} rounds)", merge(h for h, _ in loop), 1.0),
-          (f"cyclictest ({len(cyc)} rounds)", merge(h for h, _ in cyc), 1.0)],
+          (f"cyclictest ({sum(1 for h, _ in cyc if h)} rounds)", merge(h for h, _ in cyc), 1.0)],
          "wake-up latency [µs]", "Wake-up latency at 1 kHz, all rounds merged")
     if have_step:
         plot(os.path.join(d, "jitter_step.png"),

@@ -20,11 +20,12 @@ priority=${JITTER_PRIORITY:-80}
 root=$(cd "$(dirname "$0")/../../.." && pwd)
 out=$build/bench-results/jitter
 mkdir -p "$out"
-rm -f "$out"/round_*.json "$out"/e2e*.json "$out"/e2e.backend "$out"/*.png
+rm -f "$out"/round_*.json "$out"/cyclictest.err "$out"/e2e*.json "$out"/e2e.backend "$out"/*.png
 jitter=$build/tests/bench/auv_jitter
 loops=$((seconds * 1000))
 
 lock=(-m)
+cyc_policy=(-p"$priority")
 if [ "$priority" -gt 0 ] && ! chrt -f "$priority" true 2>/dev/null; then
   echo "warning: SCHED_FIFO $priority is not permitted here (needs CAP_SYS_NICE or an rtprio limit):" \
        "running at SCHED_OTHER; the figures measure the scheduler, not the loop" >&2
@@ -33,6 +34,7 @@ fi
 if [ "$priority" -eq 0 ]; then
   policy="SCHED_OTHER"
   lock=()  # mlockall may be refused as well; cyclictest would stop on it
+  cyc_policy=(--policy=other -p0)  # cyclictest takes a bare -p0 for its default FIFO priority
 else
   policy="SCHED_FIFO $priority"
 fi
@@ -42,8 +44,12 @@ for ((i = 1; i <= rounds; i++)); do
   echo "-- round $i/$rounds: auv_jitter"
   "$jitter" --seconds "$seconds" -p "$priority" -i 1000 --json "$out/round_${i}" | sed 's/^/   /'
   echo "-- round $i/$rounds: cyclictest"
-  cyclictest "${lock[@]}" -q -t1 -p"$priority" -i1000 -l "$loops" -h 10000 --histfile=/dev/null \
-    --json="$out/round_${i}_cyclictest.json" >/dev/null
+  if ! cyclictest "${lock[@]}" -q -t1 "${cyc_policy[@]}" -i1000 -l "$loops" -h 10000 --histfile=/dev/null \
+      --json="$out/round_${i}_cyclictest.json" >/dev/null 2>"$out/cyclictest.err"; then
+    # rt-tests 2.x sets a scheduling policy even for --policy=other and stops when that is refused.
+    echo "warning: cyclictest failed ($(head -1 "$out/cyclictest.err")): round $i has the loop only" >&2
+    rm -f "$out/round_${i}_cyclictest.json"
+  fi
 done
 
 if [ "${JITTER_E2E:-1}" != 0 ]; then
