@@ -10,7 +10,8 @@
 #                 clang static analyzer over firmware/, hal/, sim_host/ (lint-analyzer) and clang-tidy over
 #                 tests/ (lint-tests)
 #   make demo   — the paper's experiment offline and over CAN (auv_sim + auv_fw on vcan), metrics table, plots
-#   make bench  — Google Benchmark programs and the loop-jitter benchmark next to cyclictest (not part of make test)
+#   make bench  — Google Benchmark programs, the control step's tail (auv_core_tail) and the loop-jitter benchmark
+#                 interleaved with cyclictest (not part of make test; docs/benchmarks.md)
 PRESET ?= release
 JOBS ?= $(shell nproc)
 BUILD_DIR := build/$(PRESET)
@@ -29,7 +30,8 @@ CROSS_PACKAGES := g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user google
   dpkg-dev file lintian adduser systemd
 
 .PHONY: deps deps-cross configure build lint lint-format lint-tidy lint-analyzer lint-tests test test-host test-aarch64 \
-  test-armhf test-m7 build-aarch64 build-armhf build-m7 check-all demo bench clean deb deb-check
+  test-armhf test-m7 build-aarch64 build-armhf build-m7 check-all demo bench clean deb deb-check \
+  mutate test-asan test-tsan
 
 # $(call install-missing,<packages>): apt-get install those not installed yet.
 define install-missing
@@ -105,10 +107,38 @@ test-aarch64 test-armhf test-m7: test-%: build-%
 # takes about 20 min on this 2-core machine (the slowest of the four), and the cross suites in full (the five
 # long closed-loop runs under qemu-user, several minutes each; make test covers their scenarios bit for bit
 # through CrossIdentity).
-check-all: test build-armhf lint-analyzer lint-tests
+check-all: test build-armhf lint-analyzer lint-tests mutate test-asan test-tsan
 	ctest --preset armhf -j $(JOBS)
 	ctest --preset aarch64-all -j $(JOBS)
 	ctest --preset armhf-all -j $(JOBS)
+
+# The mutation audit of the safety logic (tests/mutate/mutants.txt): each mutant alone is written into its
+# file, the mutant's test targets are rebuilt in build/mutate (release preset), the file is restored at once
+# and the mutant's tests run; fails if any mutant survives. Never commit while it runs: the mutated file is
+# in the working tree during each build. Not in make test (CI's hour); MUTATE_ARGS e.g. --only <id>.
+MUTATE_ARGS ?=
+mutate: deps
+	/usr/bin/python3 tests/mutate/run_mutants.py --build-dir build/mutate --jobs $(JOBS) $(MUTATE_ARGS)
+
+# The sanitizer builds (make check-all only: CI's hour is full, and the ASan/UBSan build of the whole tree
+# takes TODO_ASAN_BUILD and its unit + closed-loop run TODO_ASAN_RUN on this 2-core machine; TSan TODO_TSAN).
+# test-asan: the asan preset (AddressSanitizer + UndefinedBehaviorSanitizer, any finding fatal), every test
+# labelled unit or closedloop. test-tsan: the tsan preset, only the programs with threads: the SPSC ring, the
+# telemetry writer, the real-time setup's thread start, the simulator loops and the real firmware loop against
+# the simulator on the shared in-process bus. A GTEST_SKIP (e.g. the VmLck check under ASan,
+# tests/hal/linux/RealtimeSetupTest.cpp) shows as "Skipped" in ctest's summary, not as a pass.
+TSAN_TARGETS := SpscRingTest TelemetryWriterTest RealtimeSetupTest SimLoopLockStepTest SimLoopRealtimeTest \
+  FirmwareLoopInProcessTest
+TSAN_TESTS := ^(SpscRing|SpscRingStress|TelemetryWriter|RealtimeSetup|SimLoopLockStepTest|SimLoopRealtimeTest|FirmwareLoopInProcess)\.
+test-asan: deps
+	cmake --preset asan >/dev/null
+	cmake --build --preset asan -j $(JOBS)
+	ctest --preset asan -L 'unit|closedloop' -j $(JOBS)
+
+test-tsan: deps
+	cmake --preset tsan >/dev/null
+	cmake --build --preset tsan -j $(JOBS) --target $(TSAN_TARGETS)
+	ctest --test-dir build/tsan -R '$(TSAN_TESTS)' -j $(JOBS) --output-on-failure --no-tests=error
 
 demo: build
 	./sim_host/scripts/demo.sh $(BUILD_DIR)
