@@ -5,33 +5,11 @@
 // Standby at once, ControllerStatus — never allocate. The law is a stub (the core has its own no-heap tests).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "../support/CountingAllocator.hpp"
 #include "app/ControllerNode.hpp"
 #include "app/EscStack.hpp"
 #include "hal/inproc/InProcessBus.hpp"
 #include "hal/inproc/InProcessPort.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1);
-  if (void* p =
-          std::malloc(size == 0 ? 1 : size)) {  // NOLINT(cppcoreguidelines-no-malloc): this is operator new
-    return p;
-  }
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);  // NOLINT(cppcoreguidelines-no-malloc): this is operator delete
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);  // NOLINT(cppcoreguidelines-no-malloc): this is operator delete
-}
 
 namespace auv::app {
 namespace {
@@ -78,7 +56,7 @@ TEST(DroneCanNodeNoHeap, TicksWithStatusRawCommandAndEStopNeverAllocate) {
     ASSERT_EQ(protocol::EStopArmCodec::encode(m, op_counter.next(), f), protocol::EncodeStatus::kOk);
     ASSERT_EQ(peer.send(f), hal::IoResult::kOk);
   };
-  const long before = g_allocations.load();
+  const long before = auv::test::allocationCount();
   for (std::uint32_t k = 0; k < 3000U; ++k) {
     const std::uint32_t e = k % 50U;  // each of the 8 ESCs reports every 50 samples, staggered
     if (e < 8U) {
@@ -113,7 +91,7 @@ TEST(DroneCanNodeNoHeap, TicksWithStatusRawCommandAndEStopNeverAllocate) {
     while (peer.receive(sink) == hal::IoResult::kOk) {
     }
   }
-  const long allocations = g_allocations.load() - before;
+  const long allocations = auv::test::allocationCount() - before;
   EXPECT_EQ(allocations, 0);
   // The run did what it should (so the loop above exercised the paths it claims to).
   EXPECT_GT(stack.dronecanOutput().stats().transfers, 700U);

@@ -8,15 +8,26 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
-#include <new>
 
+#include "../support/CountingAllocator.hpp"
 #include "TestLayouts.hpp"
 #include "core/ControlCore.hpp"
 
 namespace {
 std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
+std::atomic<long> g_allocations{0};  // operator new (tests/support/CountingAllocator.hpp) + malloc family
 
+long g_new_at_start = 0;  // auv::test::allocationCount() when the window opened
+
+/// Allocations seen so far: those already totalled plus the operator new calls of an open window.
+long windowCount() {
+  const long open = g_counting.load() ? auv::test::allocationCount() - g_new_at_start : 0;
+  return g_allocations.load() + open;
+}
+}  // namespace
+
+#if !AUV_TEST_SANITIZED
+namespace {
 void noteAllocation() {
   if (g_counting.load(std::memory_order_relaxed)) {
     g_allocations.fetch_add(1, std::memory_order_relaxed);
@@ -24,10 +35,9 @@ void noteAllocation() {
 }
 }  // namespace
 
-#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
-// glibc: the C allocator is interposable; __libc_* are its real entry points. (Sanitizers own malloc.)
+// glibc: the C allocator is interposable; __libc_* are its real entry points (CountingAllocator.hpp's
+// operator new calls __libc_malloc directly, so an operator new is not counted twice). Sanitizers own malloc.
 extern "C" {
-void* __libc_malloc(std::size_t);               // NOLINT(bugprone-reserved-identifier)
 void* __libc_calloc(std::size_t, std::size_t);  // NOLINT(bugprone-reserved-identifier)
 void* __libc_realloc(void*, std::size_t);       // NOLINT(bugprone-reserved-identifier)
 void* malloc(std::size_t n) {                   // NOLINT
@@ -44,81 +54,24 @@ void* realloc(void* p, std::size_t n) {  // NOLINT
 }
 }
 constexpr bool kMallocCounted = true;
-void* rawAlloc(std::size_t n) {
-  return __libc_malloc(n);
-}
 #else
 constexpr bool kMallocCounted = false;
-void* rawAlloc(std::size_t n) {
-  return std::malloc(n);
-}  // NOLINT(cppcoreguidelines-no-malloc)
 #endif
-
-// --- counting replacements of the global allocation functions -------------------------------------------
-void* operator new(std::size_t n) {
-  noteAllocation();
-  if (void* p = rawAlloc(n == 0 ? 1 : n)) {
-    return p;
-  }
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  return ::operator new(n);
-}
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  noteAllocation();
-  return rawAlloc(n == 0 ? 1 : n);
-}
-void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept {
-  return ::operator new(n, t);
-}
-void* operator new(std::size_t n, std::align_val_t a) {
-  noteAllocation();
-  const std::size_t align = static_cast<std::size_t>(a);
-  if (void* p = std::aligned_alloc(align, ((n + align - 1) / align) * align)) {
-    return p;
-  }
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n, std::align_val_t a) {
-  return ::operator new(n, a);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}  // NOLINT(cppcoreguidelines-no-malloc)
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}  // NOLINT(cppcoreguidelines-no-malloc)
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}  // NOLINT(cppcoreguidelines-no-malloc)
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}  // NOLINT(cppcoreguidelines-no-malloc)
-void operator delete(void* p, std::align_val_t) noexcept {
-  std::free(p);
-}  // NOLINT
-void operator delete[](void* p, std::align_val_t) noexcept {
-  std::free(p);
-}  // NOLINT
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}  // NOLINT
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}  // NOLINT
 
 namespace auv::core {
 namespace {
 
+/// Counts every allocation while it lives; g_allocations holds the total when it closes.
 struct CountingWindow {
   CountingWindow() {
     g_allocations = 0;
     Eigen::internal::set_is_malloc_allowed(false);
+    g_new_at_start = auv::test::allocationCount();
     g_counting = true;
   }
   ~CountingWindow() {
     g_counting = false;
+    g_allocations += auv::test::allocationCount() - g_new_at_start;
     Eigen::internal::set_is_malloc_allowed(true);
   }
   CountingWindow(const CountingWindow&) = delete;
@@ -135,7 +88,7 @@ TEST(NoHeapTest, CounterSeesAnAllocation) {
       void* volatile q = std::malloc(16);  // NOLINT(cppcoreguidelines-no-malloc)
       std::free(q);                        // NOLINT(cppcoreguidelines-no-malloc)
     }
-    seen = g_allocations.load();
+    seen = windowCount();
   }
   EXPECT_EQ(seen, kMallocCounted ? 2 : 1);
 }

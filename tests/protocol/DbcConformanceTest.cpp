@@ -3,6 +3,13 @@
 // by the production encoders are decoded generically from the DBC signal table and compared with the message.
 // Reverse: raw frames built generically from the DBC are decoded by the production decoders. Every DBC
 // frame and signal is bound to a message field below, and every production frame exists in the DBC.
+// GCC 12 with -O2 and -fsanitize=address (the asan preset) reports -Wmaybe-uninitialized inside libstdc++'s
+// <regex> (std::function in regex_automaton.h, which DbcParser.hpp's std::regex instantiates): a false
+// positive in the library, not in this file. Off for this translation unit only, before any header, since
+// the diagnostic's location is the library header wherever it was first included.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -220,7 +227,8 @@ void expectForward(const DbcMessage& m, const Binding<Codec>& b, int cases) {
               test::referenceE2eCrc(f.id, f.data.data(), f.len));
     for (std::size_t bit = 0; bit < used.size(); ++bit) {
       if (!used[bit]) {
-        ASSERT_EQ((f.data[bit / 8U] >> (bit % 8U)) & 1U, 0U) << m.name << " reserved bit " << bit;
+        ASSERT_EQ((static_cast<unsigned>(f.data[bit / 8U]) >> (bit % 8U)) & 1U, 0U)
+            << m.name << " reserved bit " << bit;
       }
     }
     for (const auto& field : b.fields) {

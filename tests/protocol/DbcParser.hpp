@@ -202,7 +202,7 @@ inline std::uint8_t referenceCrc8J1850(const std::vector<std::uint8_t>& bytes) {
   unsigned reg = 0xFFU;
   for (std::uint8_t byte : bytes) {
     for (int i = 7; i >= 0; --i) {
-      const unsigned in = (byte >> i) & 1U;
+      const unsigned in = (static_cast<unsigned>(byte) >> i) & 1U;
       const unsigned top = (reg >> 7) & 1U;
       reg = (reg << 1) & 0xFFU;
       if ((top ^ in) != 0U) {

@@ -2,32 +2,11 @@
 // a counting global operator new proves encode, decode, dispatch and latest() never allocate.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "../support/CountingAllocator.hpp"
 #include "protocol/AliveCounter.hpp"
 #include "protocol/BusSchedule.hpp"
 #include "protocol/RxChannel.hpp"
 #include "protocol/RxDispatcher.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) {
-    return p;
-  }
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
 
 namespace auv::protocol {
 namespace {
@@ -40,7 +19,7 @@ TEST(NoHeap, EncodeDecodeDispatchNeverAllocate) {
   ASSERT_TRUE(rx.attach(cmd));
   AliveCounter nav_counter;
   AliveCounter cmd_counter;
-  const long before = g_allocations.load();
+  const long before = auv::test::allocationCount();
   for (std::uint32_t k = 0; k < 1000U; ++k) {
     NavStateMsg n;
     n.tick = k;
@@ -56,7 +35,7 @@ TEST(NoHeap, EncodeDecodeDispatchNeverAllocate) {
     ASSERT_EQ(rx.dispatch(f, k * 1'000'000ULL), RxResult::kAccepted);
     static_cast<void>(rx.total());
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(auv::test::allocationCount() - before, 0);
 }
 
 }  // namespace

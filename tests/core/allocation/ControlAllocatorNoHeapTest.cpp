@@ -25,14 +25,17 @@
 namespace {
 std::atomic<long> g_allocations{0};  // test-only counters (mutable globals are fine outside the core)
 std::atomic<bool> g_counting{false};
-void count() {
+}  // namespace
+
+#if AUV_ALLOC_HOOKS
+namespace {
+void count() {  // only the hooks call it: unused (an error) in a sanitizer build
   if (g_counting.load(std::memory_order_relaxed)) {
     g_allocations.fetch_add(1, std::memory_order_relaxed);
   }
 }
 }  // namespace
 
-#if AUV_ALLOC_HOOKS
 extern "C" {
 void* __libc_malloc(std::size_t size);
 void* __libc_calloc(std::size_t n, std::size_t size);

@@ -4,45 +4,22 @@
 #include <gtest/gtest.h>
 
 #include <cstddef>
-#include <cstdlib>
-#include <new>
 
+#include "../../support/CountingAllocator.hpp"
 #include "core/nn/NnController.hpp"
 
 namespace {
-bool g_counting = false;
-std::size_t g_allocations = 0;
+long g_start = 0;               // auv::test::allocationCount() when counting started
+std::size_t g_allocations = 0;  // operator new calls between startCounting() and stopCounting()
 
-void* countedAlloc(std::size_t size) {
-  if (g_counting) {
-    ++g_allocations;
-  }
-  void* p = std::malloc(size == 0 ? 1 : size);
-  if (p == nullptr) {
-    throw std::bad_alloc();
-  }
-  return p;
+void startCounting() {
+  g_allocations = 0;
+  g_start = auv::test::allocationCount();
+}
+void stopCounting() {
+  g_allocations = static_cast<std::size_t>(auv::test::allocationCount() - g_start);
 }
 }  // namespace
-
-void* operator new(std::size_t size) {
-  return countedAlloc(size);
-}
-void* operator new[](std::size_t size) {
-  return countedAlloc(size);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
 
 namespace auv::core {
 namespace {
@@ -54,10 +31,9 @@ static_assert(kFixed<NnWMatrix> && kFixed<NnVMatrix> && kFixed<NnInputBarVector>
               kFixed<Vector6>);
 
 TEST(NnControllerNoHeapTest, CounterSeesAnAllocation) {
-  g_allocations = 0;
-  g_counting = true;
+  startCounting();
   int* volatile p = new int(3);
-  g_counting = false;
+  stopCounting();
   delete p;
   EXPECT_EQ(g_allocations, 1U);
 }
@@ -73,8 +49,7 @@ TEST(NnControllerNoHeapTest, InitStepResetAndSetWeightsNeverAllocate) {
   Measurement meas;
   meas.nu << 0.4, 0.0, 0.1, 0.0, 0.01, 0.0;
 
-  g_allocations = 0;
-  g_counting = true;
+  startCounting();
   c.init(p);
   std::uint32_t seen = 0U;
   for (int n = 0; n < 100; ++n) {
@@ -89,7 +64,7 @@ TEST(NnControllerNoHeapTest, InitStepResetAndSetWeightsNeverAllocate) {
   pd.mode = ControllerMode::kPd;
   c.init(pd);
   seen |= c.step(ref, meas).faults;
-  g_counting = false;
+  stopCounting();
 
   EXPECT_EQ(g_allocations, 0U);
   EXPECT_NE(seen & kFaultWeightNorm, 0U) << "projection path was exercised";

@@ -2,31 +2,10 @@
 // operator new/delete of this test executable count calls, and init/step/holdAt/input/peek must add none.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 
+#include "../../support/CountingAllocator.hpp"
 #include "core/reference/ReferenceGenerator.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p =
-          std::malloc(size == 0 ? 1 : size)) {  // NOLINT(cppcoreguidelines-no-malloc): this is operator new
-    return p;
-  }
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);  // NOLINT(cppcoreguidelines-no-malloc): this is operator delete
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);  // NOLINT(cppcoreguidelines-no-malloc): this is operator delete
-}
 
 namespace auv::core {
 namespace {
@@ -41,7 +20,7 @@ TEST(ReferenceNoHeapTest, InitStepAndHoldAtDoNotAllocate) {
     p.waypoints.points[0] = {Vector6::Ones(), 1.0};
     p.waypoints.points[1] = {-Vector6::Ones(), 2.0};
     ReferenceGenerator gen;
-    const long before = g_allocations.load();
+    const long before = auv::test::allocationCount();
     gen.init(p, Vector6::Zero());
     Scalar sink = 0.0;
     for (int k = 0; k < 20000; ++k) {
@@ -52,17 +31,17 @@ TEST(ReferenceNoHeapTest, InitStepAndHoldAtDoNotAllocate) {
         gen.holdAt(Vector6::Constant(0.5));
       }
     }
-    EXPECT_EQ(g_allocations.load() - before, 0);
+    EXPECT_EQ(auv::test::allocationCount() - before, 0);
     EXPECT_TRUE(std::isfinite(sink));
   }
 }
 
 TEST(ReferenceNoHeapTest, TheCounterSeesAnAllocation) {
   // Guard against a counter that silently counts nothing.
-  const long before = g_allocations.load();
+  const long before = auv::test::allocationCount();
   int* volatile p = new int(3);
   delete p;
-  EXPECT_EQ(g_allocations.load() - before, 1);
+  EXPECT_EQ(auv::test::allocationCount() - before, 1);
 }
 
 }  // namespace

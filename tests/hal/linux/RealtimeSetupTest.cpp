@@ -8,6 +8,7 @@
 #include <sys/mman.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <string>
@@ -124,6 +125,18 @@ std::string statusField(const char* field) {
 
 TEST(RealtimeSetup, LockMemoryLocksOrExplains) {
   const RealtimeStepResult r = RealtimeSetup::lockMemory();
+#if defined(__SANITIZE_ADDRESS__)
+  if (r.ok) {
+    // ASan reserves terabytes of shadow memory with MAP_NORESERVE; mlockall(MCL_CURRENT | MCL_FUTURE) then
+    // succeeds and the kernel reports VmLck: 0 kB for this process, so the VmLck check says nothing here.
+    // The result is still unlocked to leave the process as it was; the check runs in every other build.
+    static_cast<void>(munlockall());
+    std::printf("SKIPPED under AddressSanitizer: mlockall ok, VmLck not checked (%s)\n",
+                statusField("VmLck:").c_str());
+    GTEST_SKIP() << "AddressSanitizer: VmLck is 0 kB after a successful mlockall (its shadow memory); "
+                    "checked in the release and debug builds";
+  }
+#endif
   if (r.ok) {
     const std::string locked = statusField("VmLck:");
     EXPECT_EQ(locked.find(" 0 kB"), std::string::npos) << "mlockall reported ok but " << locked;

@@ -3,30 +3,8 @@
 // receiving them through the receivers never allocate.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "../../support/CountingAllocator.hpp"
 #include "protocol/dronecan/DroneCan.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1);
-  if (void* p =
-          std::malloc(size == 0 ? 1 : size)) {  // NOLINT(cppcoreguidelines-no-malloc): this is operator new
-    return p;
-  }
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);  // NOLINT(cppcoreguidelines-no-malloc): this is operator delete
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);  // NOLINT(cppcoreguidelines-no-malloc): this is operator delete
-}
 
 namespace auv::protocol::dronecan {
 namespace {
@@ -34,7 +12,7 @@ namespace {
 TEST(DroneCanNoHeap, EncodeAndReceiveNeverAllocate) {
   EscStatusReceiver status_rx(100'000'000U);
   RawCommandReceiver raw_rx(100'000'000U);
-  const long before = g_allocations.load();
+  const long before = auv::test::allocationCount();
   for (std::uint32_t k = 0; k < 1000U; ++k) {
     const Transport t = (k % 2U == 0U) ? Transport::kClassic : Transport::kFd;
     const auto tid = static_cast<std::uint8_t>(k);
@@ -68,7 +46,7 @@ TEST(DroneCanNoHeap, EncodeAndReceiveNeverAllocate) {
     ASSERT_EQ(got_st.error_count, k);
     static_cast<void>(toRxCounters(status_rx.counters()));
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(auv::test::allocationCount() - before, 0);
 }
 
 }  // namespace
