@@ -1,7 +1,8 @@
 // NonFiniteOutputTest.cpp — ControlCore's safe state on the law's own non-finite-output fault
 // (kFaultNonFiniteOutput: finite inputs, a τ that overflows), not only on a non-finite measurement
 // (ControlCoreTest): the commands are exactly zero on the fault tick itself, whatever the allocator's rate
-// limit would have done from the previous command, with and without the anti-windup hold.
+// limit would have done from the previous command, and the rate limit restarts from rest after it, with and
+// without the anti-windup hold.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -12,19 +13,22 @@
 namespace auv::core {
 namespace {
 
+constexpr Scalar kRateLimitNPerS = 100.0;  // [N/s] per thruster (0.1 N per 1 ms step)
+
 /// A held reference far from the vehicle (large, sustained commands); thrusters of max_n [N] whose rate
-/// limit (100 N/s: 0.1 N per 1 ms step) would take many ticks to bring a command down to zero.
+/// limit (kRateLimitNPerS) would take many ticks to bring a command down to zero.
 CoreParams farTarget(Scalar max_n, Scalar hold) {
   CoreParams p{};
   p.reference.mode = ReferenceMode::kHold;
   p.reference.hold_eta << 2.0, -1.0, 0.5, 0.0, 0.0, 0.3;  // [m, rad]
   p.controller.kv = Vector6::Constant(30.0);
   p.controller.adaptation_hold_shortfall = hold;
-  p.thrusters = test::eightThrusterLayout(max_n, 0.8 * max_n, 100.0);
+  p.thrusters = test::eightThrusterLayout(max_n, 0.8 * max_n, kRateLimitNPerS);
   return p;
 }
 
-/// 50 clean steps at the origin, then one with a finite position so large that τ = Kv·r overflows.
+/// 50 clean steps at the origin, then one with a finite position so large that τ = Kv·r overflows, then a
+/// clean one again.
 void expectZeroOnTheOverflowTick(ControlCore& core, bool held) {
   Measurement m;
   for (std::uint64_t k = 0; k < 50U; ++k) {
@@ -40,6 +44,15 @@ void expectZeroOnTheOverflowTick(ControlCore& core, bool held) {
   EXPECT_EQ(out.allocation.command, ThrusterVector::Zero()) << "exact zero on the fault tick";
   EXPECT_EQ(out.allocation.thrust_n, ThrusterVector::Zero());
   EXPECT_TRUE(out.control.tau_body.allFinite());
+
+  // The thrusters were told zero: the rate limit starts again from rest, not from the pre-fault thrust
+  // (which would be a jump of several newtons in one step, what the limit exists to prevent).
+  m.eta[kX] = 0.0;
+  const CoreOutput& next = core.step(m, 51U);
+  ASSERT_FALSE(next.safe_state);
+  EXPECT_LE(next.allocation.thrust_n.cwiseAbs().maxCoeff(),
+            kRateLimitNPerS * core.params().controller.dt_s + 1e-12)
+      << "one rate-limited step from zero [N]";
 }
 
 TEST(NonFiniteOutput, TheLawsOverflowForcesExactZeroCommandsThatTick) {
