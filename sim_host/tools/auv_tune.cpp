@@ -5,8 +5,8 @@
 //
 //   auv_tune --vehicle npsauv|bluerov2_heavy --thrusters FILE --lag-s T [--scenario FILE]
 //            [--eta-sigma 6×σ --nu-sigma 6×σ] [--eta-drift-sigma 6×σ --nu-drift-sigma 6×σ]
-//            [--filter-cutoff-rad-s W] [--min-phase-margin-deg 45] [--hidden-units N] [--dt-s DT] [-o
-//            OUT.toml]
+//            [--filter-cutoff-rad-s W] [--min-phase-margin-deg 45] [--kappa K] [--hidden-units N] [--dt-s DT]
+//            [-o OUT.toml]
 //   auv_tune check --controller FILE --vehicle … --thrusters FILE --lag-s T [--scenario FILE] [noise options]
 //            [--min-phase-margin-deg 45] [--dt-s DT]
 // The second form checks an existing controller file against the same rules
@@ -161,6 +161,7 @@ int runDesign(int argc, char** argv) {
   std::optional<double> dt_s;
   double filter_cutoff_rad_s = 0.0;
   double min_phase_margin_deg = auv::tune::DesignRules{}.min_phase_margin_deg;
+  std::optional<double> kappa;
   std::string output_path;
   app.add_option("--vehicle", vehicle, "npsauv | bluerov2_heavy (sets M_ii from the simulator's plant)")
       ->required()
@@ -181,6 +182,10 @@ int runDesign(int argc, char** argv) {
   app.add_option("--min-phase-margin-deg", min_phase_margin_deg,
                  "phase margin budget of rule 2 [deg] (default 45)")
       ->check(CLI::Range(0.0, 90.0));
+  app.add_option("--kappa", kappa,
+                 "e-modification leakage κ (default: the paper's 0.0005; docs/gain-design.md §9: a soak "
+                 "decides it)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("-o,--output", output_path, "write the controller TOML here instead of stdout");
   try {
     app.parse(argc, argv);
@@ -192,6 +197,7 @@ int runDesign(int argc, char** argv) {
   }
 
   auv::tune::DesignInputs in;
+  in.kappa = kappa;
   const std::optional<auv::core::Vector6> inertia = vehicleInertia(vehicle);
   if (!inertia) {
     std::cerr << "auv_tune: --vehicle: unknown vehicle \"" << vehicle << "\"\n";

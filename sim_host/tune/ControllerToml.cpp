@@ -177,8 +177,12 @@ std::string controllerToml(const GainDesign& d, const DesignInputs& in, const De
     << " rad/s = F·(1 + N_h/4)/Kv (step 3); paper: 545\n"
     << "g_gain = " << num(p.g_gain) << "   # the paper's ratio G/F = 73/545 (step 3); paper: 73\n"
     << "kappa = " << num(p.kappa)
-    << "   # paper §5: with Kv = 220 on the normalised plant the learned acceleration it bounds\n"
-    << "                 # is the paper's (f̂ ≲ ‖σ̄‖²/κ)\n"
+    << (in.kappa
+            ? "   # --kappa: e-modification leakage; its time constant 1/(κ·F·‖r‖) is hours at the paper's\n"
+              "                 # 0.0005 and mm-level errors, and a soak decides it (docs/gain-design.md "
+              "§9)\n"
+            : "   # paper §5: with Kv = 220 on the normalised plant the learned acceleration it bounds\n"
+              "                 # is the paper's (f̂ ≲ ‖σ̄‖²/κ)\n")
     << "adaptation_hold_shortfall = " << num(p.adaptation_hold_shortfall)
     << "   # as npsauv_paper_normalised.toml; rule 6: it bounds a limit cycle, the design does\n"
     << "                                 # not rely on it (a held share above a few % means the design "

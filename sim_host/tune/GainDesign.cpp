@@ -156,7 +156,11 @@ Candidate evaluate(const DesignInputs& in, const VehicleLoop& vehicle, double om
   p.adaptation_hold_shortfall = kAdaptationHoldShortfall;
   p.filter_eta_cutoff_rad_s = core::Vector6::Constant(in.filter_cutoff_rad_s);
   p.filter_nu_cutoff_rad_s = core::Vector6::Constant(in.filter_cutoff_rad_s);
-  // kappa, kz, z_bound, weight_norm_limit, input_scale, init: NnControllerParams defaults = the paper's file.
+  if (in.kappa) {
+    p.kappa = *in.kappa;
+  }
+  // kz, z_bound, weight_norm_limit, input_scale, init (and κ unless given): NnControllerParams defaults =
+  // the paper's file.
 
   // Step 5: the loop with the rounded values, worst DOF (S_i rounding moves K_P by ≤ 0.5 %), and rule 5:
   // the evaluation of auv_tune check (ControllerCheck.hpp).

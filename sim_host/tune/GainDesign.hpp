@@ -67,6 +67,9 @@ struct DesignInputs {
   double filter_cutoff_rad_s =
       0.0;  //!< ω_f of the measurement filter on every η and ν state [rad/s]; 0 = none
   DesignRules rules{};
+  /// κ of the e-modification; empty = the paper's 0.0005. Not part of the loop rule: the leakage acts on a
+  /// time scale of ‖r‖-weighted hours, which only a soak shows (docs/gain-design.md §9).
+  std::optional<double> kappa;
 };
 
 /// One limit that pushed ω_c below its cap, in words (e.g. "φ_m(NN) 42.6° < 45°").

@@ -20,11 +20,20 @@ namespace {
 using test::npsWithVehicleNoise;
 using test::vehicleLoopOf;
 
-core::NnControllerParams loadShipped(const std::string& name) {
-  const config::Loaded<core::NnControllerParams> p =
-      config::loadController(test::configPath("controller/" + name));
+core::NnControllerParams loadFile(const std::string& path) {
+  const config::Loaded<core::NnControllerParams> p = config::loadController(path);
   EXPECT_TRUE(p.ok()) << config::formatErrors(p.errors);
   return p.value.value_or(core::NnControllerParams{});
+}
+
+core::NnControllerParams loadShipped(const std::string& name) {
+  return loadFile(test::configPath("controller/" + name));
+}
+
+/// The first, hand-made vehicle design (docs/nn-controller.md §12.1), kept as test data: 36.9° with its
+/// filter.
+core::NnControllerParams loadHandMadeVehicle() {
+  return loadFile(std::string(AUV_TEST_DATA_DIR) + "/tune/npsauv_vehicle_hand.toml");
 }
 
 TEST(ControllerCheck, ThePaperGainsFailEveryLoopRuleAtATenthSecondLag) {
@@ -46,9 +55,10 @@ TEST(ControllerCheck, ThePaperGainsFailEveryLoopRuleAtATenthSecondLag) {
   EXPECT_FALSE(c.noise[0].rate_ok);
 }
 
-TEST(ControllerCheck, TheVehicleFileHasItsPredictedMarginsAndFailsAFortyFiveDegreeBudgetOnTheNnMarginOnly) {
+TEST(ControllerCheck,
+     TheHandMadeVehicleFileHasItsPredictedMarginsAndFailsAFortyFiveDegreeBudgetOnTheNnMarginOnly) {
   VehicleLoop v = vehicleLoopOf(npsWithVehicleNoise(0.1));
-  const core::NnControllerParams p = loadShipped("npsauv_vehicle.toml");
+  const core::NnControllerParams p = loadHandMadeVehicle();
   const ControllerCheck c = checkController(p, core::kNnHidden, v);
   EXPECT_FALSE(c.pass);
   for (const DofCheck& d : c.dof) {
@@ -83,7 +93,7 @@ TEST(ControllerCheck, TheVehicleFileHasItsPredictedMarginsAndFailsAFortyFiveDegr
 
 TEST(ControllerCheck, ReportHasOneVerdictPerCheckAndTheNumbers) {
   const VehicleLoop v = vehicleLoopOf(npsWithVehicleNoise(0.1));
-  const core::NnControllerParams p = loadShipped("npsauv_vehicle.toml");
+  const core::NnControllerParams p = loadHandMadeVehicle();
   const std::string text = checkReport(checkController(p, core::kNnHidden, v), p, v,
                                        {"npsauv_vehicle.toml", "npsauv", "thrusters.toml", "test noise"});
   EXPECT_NE(text.find("FAIL  NN phase margin φ_m = 36.9° (needs ≥ 45.0°)"), std::string::npos) << text;
@@ -103,6 +113,15 @@ TEST(ControllerCheck, ADesignPassesItsOwnCheck) {
     const ControllerCheck c = checkController(out.design->params, core::kNnHidden, vehicleLoopOf(in));
     EXPECT_TRUE(c.pass) << "ω_f = " << cutoff;
     EXPECT_NEAR(c.dof[0].phase_margin_nn_deg, out.design->phase_margin_nn_deg, 0.2) << "ω_f = " << cutoff;
+  }
+}
+
+TEST(ControllerCheck, TheShippedVehicleFilePassesAtFortyFiveDegrees) {
+  const VehicleLoop v = vehicleLoopOf(npsWithVehicleNoise(0.1));
+  const ControllerCheck c = checkController(loadShipped("npsauv_vehicle.toml"), core::kNnHidden, v);
+  EXPECT_TRUE(c.pass);
+  for (const DofCheck& d : c.dof) {
+    EXPECT_GE(d.phase_margin_nn_deg, 45.0);  // docs/nn-controller.md §12.1: 45.1°
   }
 }
 

@@ -67,8 +67,8 @@ TEST(LoopMargin, HardBoundsOfSection111) {
   EXPECT_NEAR(pdMarginCeiling_deg(pd), 19.5, 0.05);
 }
 
-TEST(LoopMargin, TheVehicleFileWithItsFilterHas37DegreesAsSection121Says) {
-  // config/controller/npsauv_vehicle.toml: ctl_rule.toml's gains and a 40 rad/s filter on η and ν;
+TEST(LoopMargin, TheHandMadeVehicleDesignWithItsFilterHas37DegreesAsSection121Says) {
+  // tests/data/tune/npsauv_vehicle_hand.toml: ctl_rule.toml's gains and a 40 rad/s filter on η and ν;
   // docs/nn-controller.md §12.1: 37° (NN) and 48° (PD) with the filter, atan(4.2/40) = 6° at ω_c.
   const LoopParams nn{0.02 * 220.0, 1.0, 10.9 * 16.0 / 220.0, 0.1, kDt_s, 40.0, 40.0};
   const double wc = crossover_rad_s(nn);

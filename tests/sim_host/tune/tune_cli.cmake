@@ -66,13 +66,13 @@ execute_process(COMMAND ${EMULATOR} ${TUNE} ${check} --controller ${SOURCE}/conf
 if(NOT rc EQUAL 3 OR NOT out MATCHES "FAIL  NN phase margin φ_m = -5[0-9]" OR NOT out MATCHES "result: FAIL")
   message(FATAL_ERROR "auv_tune check on the paper gains: expected exit 3 and a failed NN margin, got ${rc}\n${out}${err}")
 endif()
-# check: the vehicle file has 36.9° (NN) with its filter: fails 45°, passes 35°.
-execute_process(COMMAND ${EMULATOR} ${TUNE} ${check} --controller ${SOURCE}/config/controller/npsauv_vehicle.toml
+# check: the first, hand-made vehicle design has 36.9° (NN) with its filter: fails 45°, passes 35°.
+execute_process(COMMAND ${EMULATOR} ${TUNE} ${check} --controller ${SOURCE}/tests/data/tune/npsauv_vehicle_hand.toml
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 3 OR NOT out MATCHES "FAIL  NN phase margin φ_m = 36.9° \\(needs ≥ 45.0°\\); the filter takes 6.02°")
   message(FATAL_ERROR "auv_tune check on the vehicle file: expected exit 3 at 45°, got ${rc}\n${out}${err}")
 endif()
-execute_process(COMMAND ${EMULATOR} ${TUNE} ${check} --controller ${SOURCE}/config/controller/npsauv_vehicle.toml
+execute_process(COMMAND ${EMULATOR} ${TUNE} ${check} --controller ${SOURCE}/tests/data/tune/npsauv_vehicle_hand.toml
                         --min-phase-margin-deg 35
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0 OR NOT out MATCHES "result: PASS \\(40 checks\\)" OR out MATCHES "FAIL")
@@ -86,7 +86,7 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "auv_tune check on its own design: expected exit 0, got ${rc}\n${out}")
 endif()
 # check: a bad controller file exits 2 naming file and key.
-file(READ ${SOURCE}/config/controller/npsauv_vehicle.toml controller)
+file(READ ${SOURCE}/tests/data/tune/npsauv_vehicle_hand.toml controller)
 string(REPLACE "f_gain = 10.9" "f_gain = -10.9" controller "${controller}")
 file(WRITE ${WORK}/bad_controller.toml "${controller}")
 execute_process(COMMAND ${EMULATOR} ${TUNE} ${check} --controller ${WORK}/bad_controller.toml

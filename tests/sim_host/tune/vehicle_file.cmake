@@ -11,7 +11,7 @@ file(MAKE_DIRECTORY ${WORK})
 set(file ${SOURCE}/config/controller/npsauv_vehicle.toml)
 execute_process(
   COMMAND ${EMULATOR} ${TUNE} --vehicle npsauv --thrusters config/vehicles/npsauv_thrusters.toml --lag-s 0.1
-          --scenario config/scenarios/npsauv_vehicle_current_noise.toml --filter-cutoff-rad-s 40
+          --scenario config/scenarios/npsauv_vehicle_current_noise.toml --filter-cutoff-rad-s 40 --kappa 0.02
   WORKING_DIRECTORY ${SOURCE} RESULT_VARIABLE rc OUTPUT_VARIABLE printed ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "auv_tune failed (${rc}): ${err}")
