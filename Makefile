@@ -115,13 +115,20 @@ check-all: test build-armhf lint-analyzer lint-tests mutate test-asan test-tsan
 # The mutation audit of the safety logic (tests/mutate/mutants.txt): each mutant alone is written into its
 # file, the mutant's test targets are rebuilt in build/mutate (release preset), the file is restored at once
 # and the mutant's tests run; fails if any mutant survives. Never commit while it runs: the mutated file is
-# in the working tree during each build. Not in make test (CI's hour); MUTATE_ARGS e.g. --only <id>.
+# in the working tree during each build. Not in make test (CI's hour): 23 mutants, all killed, took 29 min
+# wall (14.5 min CPU) at JOBS=1 on the shared machine, 9 of them the unmutated baseline. MUTATE_ARGS e.g.
+# --only <id>[,<id>].
 MUTATE_ARGS ?=
 mutate: deps
 	/usr/bin/python3 tests/mutate/run_mutants.py --build-dir build/mutate --jobs $(JOBS) $(MUTATE_ARGS)
 
-# The sanitizer builds (make check-all only: CI's hour is full, and the ASan/UBSan build of the whole tree
-# takes TODO_ASAN_BUILD and its unit + closed-loop run TODO_ASAN_RUN on this 2-core machine; TSan TODO_TSAN).
+# The sanitizer builds (make check-all only: CI's hour is full). Measured on this 2-core machine while it was
+# shared (load 7-9, -j 1): ASan/UBSan, the libraries plus the nine no-heap/DBC/real-time test programs (74 of
+# the tree's 355 build steps) took 13 min of CPU, 29 min wall, so the whole tree is about an hour of CPU; their
+# 25 tests run in 11 s (3 skipped, see below); the full unit + closed-loop run is not measured yet. TSan, the
+# six programs below: 10 min of CPU (23 min wall) to build, 21 tests in 20 s, no race reported.
+# FirmwareLoopInProcess's real-time bounds (iterations, tracking) failed under TSan on the loaded machine (877
+# overruns in 3200 periods), a timing miss of the slowed loop, not a race.
 # test-asan: the asan preset (AddressSanitizer + UndefinedBehaviorSanitizer, any finding fatal), every test
 # labelled unit or closedloop. test-tsan: the tsan preset, only the programs with threads: the SPSC ring, the
 # telemetry writer, the real-time setup's thread start, the simulator loops and the real firmware loop against

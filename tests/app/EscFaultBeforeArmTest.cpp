@@ -113,12 +113,15 @@ struct ArmRun {
 TEST(EscFaultBeforeArm, AFaultReportedWhileDisarmedKeepsTheThrusterOutFromTheFirstArmedStep) {
   ArmRun r;
   const std::vector<protocol::ThrusterCmdMsg> answers = r.run(80, [&](std::uint32_t k) {
-    if (k == 0)
+    if (k == 0) {
       r.peer.op(protocol::OperatorCommand::kDisarm);
-    if (k == 20)
+    }
+    if (k == 20) {
       r.peer.esc(0x01U);  // thruster 0 faulted, long before the Arm
-    if (k == 50)
+    }
+    if (k == 50) {
       r.peer.op(protocol::OperatorCommand::kArm);
+    }
   });
   ASSERT_EQ(r.node->faultedThrusters(), 0x01U);
   EXPECT_EQ(r.node->stats().esc_fault_changes, 1U) << "one change, handed to the law once, before arming";
@@ -133,12 +136,15 @@ TEST(EscFaultBeforeArm, AFaultReportedWhileDisarmedKeepsTheThrusterOutFromTheFir
 TEST(EscFaultBeforeArm, AFaultReportedWhileArmedSurvivesDisarmAndReArm) {
   ArmRun r;
   const std::vector<protocol::ThrusterCmdMsg> answers = r.run(120, [&](std::uint32_t k) {
-    if (k == 0 || k == 80)
+    if (k == 0 || k == 80) {
       r.peer.op(protocol::OperatorCommand::kDisarm);
-    if (k == 50 || k == 90)
+    }
+    if (k == 50 || k == 90) {
       r.peer.op(protocol::OperatorCommand::kArm);
-    if (k == 60)
+    }
+    if (k == 60) {
       r.peer.esc(0x04U);  // thruster 2 faulted while armed
+    }
   });
   EXPECT_GT(std::abs(answers[59].command[2]), 1e-3) << "before the report thruster 2 works";
   EXPECT_EQ(answers[85].readiness, protocol::ThrusterReadiness::kStandby);

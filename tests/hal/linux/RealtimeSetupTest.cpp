@@ -125,16 +125,22 @@ std::string statusField(const char* field) {
 
 TEST(RealtimeSetup, LockMemoryLocksOrExplains) {
   const RealtimeStepResult r = RealtimeSetup::lockMemory();
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
   if (r.ok) {
-    // ASan reserves terabytes of shadow memory with MAP_NORESERVE; mlockall(MCL_CURRENT | MCL_FUTURE) then
-    // succeeds and the kernel reports VmLck: 0 kB for this process, so the VmLck check says nothing here.
-    // The result is still unlocked to leave the process as it was; the check runs in every other build.
+    // ASan and TSan reserve terabytes of shadow memory with MAP_NORESERVE; mlockall(MCL_CURRENT |
+    // MCL_FUTURE) then succeeds and the kernel reports VmLck: 0 kB for this process, so the VmLck check says
+    // nothing here. The memory is unlocked again to leave the process as it was; the check runs in every
+    // build without a sanitizer.
+#if defined(__SANITIZE_ADDRESS__)
+    const char* const sanitizer = "AddressSanitizer";
+#else
+    const char* const sanitizer = "ThreadSanitizer";
+#endif
     static_cast<void>(munlockall());
-    std::printf("SKIPPED under AddressSanitizer: mlockall ok, VmLck not checked (%s)\n",
+    std::printf("SKIPPED under %s: mlockall ok, VmLck not checked (%s)\n", sanitizer,
                 statusField("VmLck:").c_str());
-    GTEST_SKIP() << "AddressSanitizer: VmLck is 0 kB after a successful mlockall (its shadow memory); "
-                    "checked in the release and debug builds";
+    GTEST_SKIP() << sanitizer << ": VmLck is 0 kB after a successful mlockall (its shadow memory); "
+                 << "checked in the release and debug builds";
   }
 #endif
   if (r.ok) {
