@@ -9,7 +9,13 @@ foreach(src IN LISTS _offline_tests)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE auv_offline_lib auv_sim_can GTest::gtest GTest::gtest_main auv_warnings)
   target_compile_definitions(${name} PRIVATE AUV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
-  gtest_discover_tests(${name} PROPERTIES LABELS closedloop DISCOVERY_TIMEOUT 60)
+  if(name STREQUAL "FirmwareLoopInProcessTest")
+    # The real 1 kHz free-running loop on the monotonic clock: it failed once beside the long closed-loop
+    # runs (soak, vehicle tests) of a -j 2 ctest, and passed alone. It runs alone (4 s).
+    gtest_discover_tests(${name} PROPERTIES LABELS closedloop RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS closedloop DISCOVERY_TIMEOUT 60)
+  endif()
 endforeach()
 # The real auv_fw loop (free-running, 1 kHz on the monotonic clock) against the simulator's loop over the
 # in-process bus: it links the firmware runtime. Host only: under qemu-user a 1 kHz two-thread run is not
