@@ -51,8 +51,10 @@ deps:
 deps-cross: deps
 	$(call install-missing,$(CROSS_PACKAGES))
 
+# AUV_HIL_AARCH64: hil.aarch64 runs build/aarch64's auv_fw in the loop (tests/hil/CMakeLists.txt); make test
+# builds that preset before the host suite (test-host). Off in a plain `cmake --preset release`.
 configure: deps
-	cmake --preset $(PRESET) >/dev/null
+	cmake --preset $(PRESET) -DAUV_HIL_AARCH64=ON >/dev/null
 
 build: configure
 	cmake --build --preset $(PRESET) -j $(JOBS)

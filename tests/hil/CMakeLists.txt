@@ -85,15 +85,23 @@ endif()
 
 # Group h: the cross-built aarch64 auv_fw (the binary the arm64 package ships) under qemu-aarch64 inside the
 # CAN part, lock-step against this build's auv_sim, compared byte for byte with this build's auv_offline
-# (docs/vehicle-computer.md). OFF by default because it cannot pass with Debian 12's qemu-user (7.2): its
-# system-call translation answers every SOL_CAN_RAW setsockopt (CAN_RAW_FILTER, CAN_RAW_FD_FRAMES, …) with
-# ENOPROTOOPT, so the emulated auv_fw opens its CAN_RAW socket but cannot switch it to CAN FD, and retries
-# forever. Turn it on (-DAUV_HIL_AARCH64=ON, after building the `aarch64` preset) with a qemu-user that
-# translates SOL_CAN_RAW; a missing binary is then a failure with that instruction, never a skip.
-option(AUV_HIL_AARCH64 "HIL group h: the aarch64 auv_fw under qemu-aarch64 in the loop (needs SOL_CAN_RAW in qemu-user)" OFF)
+# (docs/vehicle-computer.md). Debian 12's qemu-user (7.2; 10.0 from bookworm-backports too) answers every
+# SOL_CAN_RAW setsockopt (CAN_RAW_FILTER, CAN_RAW_FD_FRAMES, …) with ENOPROTOOPT instead of translating it, so
+# the aarch64 build also builds tests/hil/qemu/SockoptShim.cpp, a library the test preloads into the emulated
+# auv_fw: it hands exactly those calls, with the socket, to a native helper that makes them in the kernel.
+# The Makefile's configure turns it on (make test builds the aarch64 preset before the host suite runs); a
+# plain `cmake --preset release` leaves it off, for machines without the cross compilers. When on, a
+# missing binary or shim is a failure that says how to build it, never a skip.
+if(CMAKE_CROSSCOMPILING AND CMAKE_SYSTEM_PROCESSOR STREQUAL "aarch64")
+  add_library(auv_sockopt_shim SHARED ${CMAKE_CURRENT_SOURCE_DIR}/qemu/SockoptShim.cpp)
+  target_link_libraries(auv_sockopt_shim PRIVATE auv_warnings ${CMAKE_DL_LIBS})
+endif()
+option(AUV_HIL_AARCH64 "HIL group h: the aarch64 auv_fw under qemu-aarch64 in the loop (needs build/aarch64)" OFF)
 if(AUV_HIL_AARCH64 AND NOT CMAKE_CROSSCOMPILING AND TARGET auv_sim AND TARGET auv_offline)
   set(AUV_AARCH64_FW ${PROJECT_SOURCE_DIR}/build/aarch64/firmware/runtime/auv_fw
       CACHE FILEPATH "The cross-built aarch64 auv_fw that hil.aarch64 runs under qemu-aarch64")
+  set(AUV_AARCH64_SOCKOPT_SHIM ${PROJECT_SOURCE_DIR}/build/aarch64/tests/hil/libauv_sockopt_shim.so
+      CACHE FILEPATH "The aarch64 build's tests/hil/qemu/SockoptShim.cpp, preloaded into the emulated auv_fw")
   find_program(AUV_QEMU_AARCH64 NAMES qemu-aarch64 qemu-aarch64-static)
   if(NOT AUV_QEMU_AARCH64)
     set(AUV_QEMU_AARCH64 qemu-aarch64)  # the test then fails saying it cannot start it
@@ -101,6 +109,7 @@ if(AUV_HIL_AARCH64 AND NOT CMAKE_CROSSCOMPILING AND TARGET auv_sim AND TARGET au
   add_test(NAME hil.aarch64
     COMMAND ${AUV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/hil_aarch64.py
             --fw ${AUV_AARCH64_FW} "--fw-emulator=${AUV_QEMU_AARCH64} -L /usr/aarch64-linux-gnu"
+            --fw-preload ${AUV_AARCH64_SOCKOPT_SHIM}
             --sim $<TARGET_FILE:auv_sim> --offline $<TARGET_FILE:auv_offline>
             --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/work/aarch64)
   set_tests_properties(hil.aarch64 PROPERTIES LABELS "hil;cross" TIMEOUT 600 RESOURCE_LOCK auv_hil_uml)

@@ -41,14 +41,14 @@ NAV_SIGNALS = ["PosX", "PosY", "PosZ", "Roll", "Pitch", "Yaw", "VelU", "VelV", "
 OURS = {0x010, 0x100, 0x110, 0x180, 0x300}
 
 
-def run_guest(ctx, duration_s, ready_timeout_s=60.0, sim_timeout_s=200, fw_stop_timeout_s=15.0):
+def run_guest(ctx, duration_s, ready_timeout_s=60.0, sim_timeout_s=200, fw_stop_timeout_s=15.0, fw_env=None):
     """The CAN part of a lock-step run: candump, auv_fw (through ctx.fw_prefix, e.g. qemu-user), then auv_sim
     for duration_s; every process stopped within its bound; the outcome saved for the host part."""
     procs = hilrun.Procs(ctx.work)
     bus = hilrun.Bus(ctx.ifname)
     dump, _ = ctx.start_candump(procs)
     time.sleep(0.3)
-    fw = ctx.start_fw(procs)
+    fw = ctx.start_fw(procs, env=fw_env)
     info = {"fw_ready": hilrun.wait_fw_ready(ctx, bus, fw, timeout=ready_timeout_s)}
     t0 = time.time()
     sim = ctx.start_sim(procs, duration_s)

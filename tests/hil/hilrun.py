@@ -334,6 +334,7 @@ class Ctx:
         self.fw = args.fw
         # A cross-built auv_fw runs under qemu-user: e.g. --fw-emulator "qemu-aarch64 -L /usr/aarch64-linux-gnu".
         self.fw_prefix = shlex.split(args.fw_emulator)
+        self.fw_preload = os.path.abspath(args.fw_preload) if args.fw_preload else ""
         self.sim = args.sim
         self.offline = args.offline
         self.shim = args.shim
@@ -438,6 +439,8 @@ def main(host_fn, guest_fn, needs=("fw", "sim")):
     ap.add_argument("--phase", default="host", choices=["host", "guest"])
     ap.add_argument("--fw", default="")
     ap.add_argument("--fw-emulator", default="", help="command line that runs --fw (qemu-user for a cross build)")
+    ap.add_argument("--fw-preload", default="", help="a library the test preloads into the emulated --fw "
+                                                    "(hil_aarch64.py: tests/hil/qemu/SockoptShim.cpp)")
     ap.add_argument("--sim", default="")
     ap.add_argument("--offline", default="")
     ap.add_argument("--shim", default="")

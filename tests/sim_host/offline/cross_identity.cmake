@@ -1,20 +1,47 @@
 # cross_identity.cmake — the closed-loop results are the same bits on every target (docs/vehicle-computer.md).
 # Runs auv_offline (natively, or under qemu-user in a cross build: EMULATOR) on the shipped scenarios and
-# compares the SHA-256 of every file it writes with tests/data/cross/offline_digests.txt. The host build and
-# each cross build compare with that one committed list, so a pass on both means the x86-64 and the target
-# runs wrote byte-identical CSVs (50 Hz rows of every signal in shortest round-trip decimals, i.e. the
-# doubles themselves).
+# compares the SHA-256 of every file it writes with a committed list. The host build and each cross build
+# compare with the same list, so a pass on both means the x86-64 and the target runs wrote byte-identical
+# CSVs (50 Hz rows of every signal in shortest round-trip decimals, i.e. the doubles themselves).
+#
+# Two lists, one per kind of libm (docs/vehicle-computer.md, "Same results on every target"): the project's
+# own arithmetic contracts nothing (-ffp-contract=off, scalar Eigen), but glibc's sin, cos, exp, log, pow,
+# atan… use fused multiply-add where the machine has it, and their last bit depends on it.
+#   tests/data/cross/offline_digests.txt        LIBM=fma:   x86-64 with FMA and AVX2 (glibc picks its FMA
+#                                                           variants at run time), aarch64 (always fused)
+#   tests/data/cross/offline_digests_nofma.txt  LIBM=nofma: armhf (VFPv3-D16 has no FMA), an x86-64 without
+#                                                           FMA or AVX2, or one run with
+#                                                           GLIBC_TUNABLES=glibc.cpu.hwcaps=-FMA
+# LIBM=auto (the default) reads the machine: on x86-64 the fma and avx2 flags of /proc/cpuinfo, and whether
+# GLIBC_TUNABLES turns either off.
 #   cmake -DOFFLINE=<auv_offline> -DSOURCE=<repo> -DWORK=<dir> [-DEMULATOR="qemu-aarch64;-L;/usr/..."]
-#         [-DWRITE=ON] -P cross_identity.cmake
-# WRITE=ON rewrites the list from this run (after a change that moves results on purpose; run it with the
-# host build, then let the cross suites confirm the targets agree).
+#         [-DLIBM=auto|fma|nofma] [-DWRITE=ON] -P cross_identity.cmake
+# WRITE=ON rewrites the selected list from this run (after a change that moves results on purpose; run it
+# with the host build twice, the second time with GLIBC_TUNABLES=glibc.cpu.hwcaps=-FMA, then let the cross
+# suites confirm the targets agree).
 cmake_minimum_required(VERSION 3.25)
 foreach(v OFFLINE SOURCE WORK)
   if(NOT DEFINED ${v})
     message(FATAL_ERROR "cross_identity.cmake: -D${v}=... is required")
   endif()
 endforeach()
-set(digests ${SOURCE}/tests/data/cross/offline_digests.txt)
+if(NOT DEFINED LIBM OR LIBM STREQUAL "auto")
+  set(LIBM nofma)
+  if(EXISTS /proc/cpuinfo)
+    file(STRINGS /proc/cpuinfo flags REGEX "^flags" LIMIT_COUNT 1)
+    if(flags MATCHES " fma( |$)" AND flags MATCHES " avx2( |$)" AND NOT "$ENV{GLIBC_TUNABLES}" MATCHES "-(FMA|AVX2)")
+      set(LIBM fma)
+    endif()
+  endif()
+endif()
+if(LIBM STREQUAL "fma")
+  set(digests ${SOURCE}/tests/data/cross/offline_digests.txt)
+elseif(LIBM STREQUAL "nofma")
+  set(digests ${SOURCE}/tests/data/cross/offline_digests_nofma.txt)
+else()
+  message(FATAL_ERROR "cross_identity.cmake: LIBM must be auto, fma or nofma, got '${LIBM}'")
+endif()
+message(STATUS "libm kind: ${LIBM}, digests: ${digests}")
 
 # scenario | duration override [s] | controllers. Kept short: under qemu-user a simulated second of one
 # controller costs about 0.4 s of one core (aarch64, this machine), and identity shows from the first step
