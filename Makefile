@@ -3,12 +3,12 @@
 #   make test   — the whole CTest suite on the host (unit, closed loop, HIL over vcan), the aarch64 suite under
 #                 qemu-user, the Cortex-M7 image under qemu-system-arm, and the Debian package checks (CI runs
 #                 this; docs/vehicle-computer.md)
-#   make lint   — the style CI enforces (part of make test): clang-format 14 over every tracked C/C++ file and
+#   make lint   — clang-format 14 over every tracked C/C++ file (lint-format, the first step of make test) and
 #                 clang-tidy 14 (.clang-tidy but its static analyzer, every warning an error) over firmware/,
-#                 hal/ and sim_host/
-#   make check-all — make test, plus the armhf build and suite under qemu-arm, the cross suites in full, the
-#                 clang static analyzer over firmware/, hal/, sim_host/ (lint-analyzer) and clang-tidy over
-#                 tests/ (lint-tests)
+#                 hal/ and sim_host/ (lint-tidy, in make check-all: CI's hour)
+#   make check-all — make test, plus lint-tidy, the armhf build and suite under qemu-arm, the cross suites in
+#                 full, the clang static analyzer over firmware/, hal/, sim_host/ (lint-analyzer), clang-tidy
+#                 over tests/ (lint-tests), the mutation audit and the sanitizer builds
 #   make demo   — the paper's experiment offline and over CAN (auv_sim + auv_fw on vcan), metrics table, plots
 #   make bench  — Google Benchmark programs, the control step's tail (auv_core_tail) and the loop-jitter benchmark
 #                 interleaved with cyclictest (not part of make test; docs/benchmarks.md)
@@ -62,11 +62,13 @@ build: configure
 # Style (make lint, the first step of make test): lint-format fails on any clang-format difference in a
 # tracked C/C++ file; lint-tidy runs clang-tidy on the project's own translation units from the release
 # build's compile database (configure writes it; nothing needs building) and fails on any warning.
-# CI's hour: the Clang static analyzer (clang-analyzer-*, the path-sensitive checks of .clang-tidy) costs
-# about 15 s of the 35 s of CPU each of the 83 translation units of firmware/, hal/ and sim_host/ takes
-# (Eigen-heavy headers; measured on this 2-core machine), so make test runs every other check of
-# .clang-tidy (lint-tidy, about 14 min with TIDY_JOBS=2) and make check-all adds the analyzer over the same
-# files (lint-analyzer) and every check over the 93 of tests/ (lint-tests).
+# CI's hour: clang-tidy is the slowest step there is. Without its analyzer, lint-tidy took 2151 s of CPU
+# (1401 s wall with TIDY_JOBS=2 on the shared machine) for the 103 translation units of firmware/ (53),
+# hal/ (7) and sim_host/ (43), about 21 s each (Eigen-heavy headers); the analyzer (clang-analyzer-*, the
+# path-sensitive checks of .clang-tidy) would add about 15 s per unit. On a fresh CI machine that is about
+# 18 min of the hour, which the cross suites and the HIL groups need, so make test runs lint-format only and
+# make check-all runs lint-tidy, the analyzer over the same files (lint-analyzer) and every check over
+# tests/ (lint-tests). Run `make lint` before pushing a change to firmware/, hal/ or sim_host/.
 # TIDY_SKIP: files (regex, from the repository root) to leave out, e.g. while a change to them is in
 # progress; empty on main.
 CLANG_FORMAT ?= clang-format-14
@@ -93,7 +95,7 @@ lint-tests: configure
 	$(call tidy,tests)
 
 # test-host builds the aarch64 preset first: hil.aarch64 (AUV_HIL_AARCH64=ON) runs that build's auv_fw.
-test: lint test-host test-aarch64 test-m7 deb-check
+test: lint-format test-host test-aarch64 test-m7 deb-check
 
 test-host: build build-aarch64
 	ctest --preset $(PRESET) -j $(JOBS)
@@ -109,7 +111,7 @@ test-aarch64 test-armhf test-m7: test-%: build-%
 # takes about 20 min on this 2-core machine (the slowest of the four), and the cross suites in full (the five
 # long closed-loop runs under qemu-user, several minutes each; make test covers their scenarios bit for bit
 # through CrossIdentity).
-check-all: test build-armhf lint-analyzer lint-tests mutate test-asan test-tsan
+check-all: test lint-tidy build-armhf lint-analyzer lint-tests mutate test-asan test-tsan
 	ctest --preset armhf -j $(JOBS)
 	ctest --preset aarch64-all -j $(JOBS)
 	ctest --preset armhf-all -j $(JOBS)
