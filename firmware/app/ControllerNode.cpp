@@ -119,6 +119,11 @@ const NodeTelemetry& ControllerNode::tick(std::uint64_t now_ns, const LoopTiming
   in.nav_fresh_valid = fresh && nav_new_;
   in.nav_age_ns = nav_rx_.hasData() ? nav_rx_.ageNs(now_ns) : SupervisorInput::kNavNever;
   in.nav_invalid = nav_invalid_;
+  // The sample the law would use this tick is the one checked against the vehicle envelope, so a sample
+  // outside it faults before it is flown on (zero command on this tick).
+  in.nav_sample = fresh;
+  in.nav_eta = nav.eta;
+  in.nav_nu = nav.nu;
   in.command = op_command_;
   in.command_new = op_new_;
   in.last_step_faults = last_step_faults_;

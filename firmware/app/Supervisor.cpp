@@ -1,18 +1,52 @@
 // Supervisor.cpp — see Supervisor.hpp for the rules and the timing bounds.
 #include "app/Supervisor.hpp"
 
+#include <cmath>
+
 namespace auv::app {
 
 namespace {
 
 /// Conditions that turn armed into fault and that refuse an Arm in disarmed.
 constexpr std::uint32_t kUnsafeConditions = kReasonNavStale | kReasonNavInvalid | kReasonNonFiniteOutput |
-                                            kReasonCoreFault | kReasonLoopStall | kReasonConfig;
+                                            kReasonCoreFault | kReasonLoopStall | kReasonConfig |
+                                            kReasonEnvelope;
 
 }  // namespace
 
+bool VehicleEnvelope::enabled() const {
+  return max_roll_rad != kUnbounded || max_pitch_rad != kUnbounded || max_depth_m != kUnbounded ||
+         min_depth_m != -kUnbounded || max_speed_m_s != kUnbounded;
+}
+
+bool VehicleEnvelope::valid() const {
+  // Written so that a NaN bound fails every comparison and is therefore invalid.
+  return max_roll_rad > 0.0 && max_pitch_rad > 0.0 && max_speed_m_s > 0.0 && min_depth_m < max_depth_m;
+}
+
+bool VehicleEnvelope::contains(const core::Vector6& eta, const core::Vector6& nu) const {
+  if (!enabled()) {
+    return true;
+  }
+  const double roll = eta(3);
+  const double pitch = eta(4);
+  const double z = eta(2);
+  const double u = nu(0);
+  const double v = nu(1);
+  const double w = nu(2);
+  if (!(std::isfinite(roll) && std::isfinite(pitch) && std::isfinite(z) && std::isfinite(u) &&
+        std::isfinite(v) && std::isfinite(w))) {
+    return false;  // a NaN (or ∞) is never inside
+  }
+  // Squared speed against the squared bound: no square root; an unset bound is +∞ and ∞² = ∞.
+  const double speed2 = u * u + v * v + w * w;
+  return std::fabs(roll) <= max_roll_rad && std::fabs(pitch) <= max_pitch_rad && z <= max_depth_m &&
+         z >= min_depth_m && speed2 <= max_speed_m_s * max_speed_m_s;
+}
+
 bool SupervisorConfig::valid() const {
-  return nav_timeout_ns > 0U && stall_timeout_ns > 0U && boot_fresh_samples <= kMaxBootFreshSamples;
+  return nav_timeout_ns > 0U && stall_timeout_ns > 0U && boot_fresh_samples <= kMaxBootFreshSamples &&
+         envelope.valid();
 }
 
 Supervisor::Supervisor(const SupervisorConfig& config) : config_(config), config_valid_(config.valid()) {
@@ -44,6 +78,9 @@ std::uint32_t Supervisor::observe(const SupervisorInput& input) const {
   if (input.command_new && input.command == protocol::OperatorCommand::kEStop) {
     c |= kReasonEStop;
   }
+  if (input.nav_sample && !config_.envelope.contains(input.nav_eta, input.nav_nu)) {
+    c |= kReasonEnvelope;
+  }
   if (!config_valid_) {
     c |= kReasonConfig;
   }
@@ -59,6 +96,9 @@ const SupervisorDecision& Supervisor::update(const SupervisorInput& input) {
   }
   if ((conditions & kReasonLoopStall) != 0U) {
     ++counters_.stalls;
+  }
+  if ((conditions & kReasonEnvelope) != 0U) {
+    ++counters_.envelope_ticks;
   }
 
   const bool new_arm = input.command_new && input.command == protocol::OperatorCommand::kArm;

@@ -12,18 +12,23 @@
 //                        leaves boot on the first update(), whatever the navigation.
 //   disarmed → armed     only on a NEW Arm command whose previous operator command was Disarm (an arm edge:
 //                        a switch left in Arm at power-up, or an Arm stream that outlived a fault, never
-//                        arms), and only while navigation is fresh and valid, the loop is not stalled and the
-//                        last step reported no fatal fault / non-finite output. Otherwise refused (counted);
+//                        arms), and only while navigation is fresh, valid and inside the vehicle envelope,
+//                        the loop is not stalled and the last step reported no fatal fault / non-finite
+//                        output. Otherwise refused (counted);
 //                        a refused Arm needs Disarm → Arm again.
 //   armed    → disarmed  on a new Disarm command.
-//   armed    → fault     on navigation stale (age > nav_timeout_ns), fatal core fault, non-finite output or
-//                        a stalled loop (now − last step > stall_timeout_ns). An invalid navigation sample
-//                        (CRC fine, a value out of range: the fixed-point wire's NaN) is NOT a fault by
-//                        itself: it is rejected, reported in `conditions` and does not refresh the navigation
-//                        age, so the law goes on with the last valid sample and invalid navigation that
-//                        persists faults as stale after nav_timeout_ns (a bad sample is rejected and
-//                        counted and tracking continues, yet invalid navigation must reach zero thrust
-//                        within a bounded time; docs/architecture.md §7).
+//   armed    → fault     on navigation stale (age > nav_timeout_ns), fatal core fault, non-finite output,
+//                        a stalled loop (now − last step > stall_timeout_ns) or a navigation sample outside
+//                        the vehicle envelope (VehicleEnvelope: |roll|, |pitch|, depth, speed;
+//                        kReasonEnvelope), on the tick that sample is used, so that tick's command is already
+//                        zero. Back inside the envelope the fault stays latched (Disarm, then an Arm edge, as
+//                        every fault). An invalid navigation sample (CRC fine, a value out of range: the
+//                        fixed-point wire's NaN) is NOT a fault by itself: it is rejected, reported in
+//                        `conditions` and does not refresh the navigation age, so the law goes on with the
+//                        last valid sample and invalid navigation that persists faults as stale after
+//                        nav_timeout_ns (a bad sample is rejected and counted and tracking continues, yet
+//                        invalid navigation must reach zero thrust within a bounded time;
+//                        docs/architecture.md §7).
 //   any      → fault     on a new EStop command, the same tick. E-stop is not a separate state: it is fault
 //   with
 //                        kReasonEStop latched, left like every fault (Disarm, then an Arm edge).
@@ -56,6 +61,28 @@
 
 namespace auv::app {
 
+/// The vehicle envelope (docs/architecture.md §7): bounds on the accepted navigation sample, from the
+/// firmware file's [envelope] table. A bound left at its default (±∞) is not checked; with every bound at
+/// its default the envelope is off and contains() accepts anything (the behaviour without the table).
+/// Angles are compared as the navigation sends them (NavState carries roll in (−π, π], pitch in ±π/2).
+struct VehicleEnvelope {
+  static constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+  double max_roll_rad = kUnbounded;   //!< inside: |φ| ≤ max_roll_rad [rad]
+  double max_pitch_rad = kUnbounded;  //!< inside: |θ| ≤ max_pitch_rad [rad]
+  double max_depth_m = kUnbounded;    //!< inside: z ≤ max_depth_m (NED, z positive down) [m]
+  double min_depth_m =
+      -kUnbounded;  //!< inside: z ≥ min_depth_m (e.g. −1: not above 1 m over the surface) [m]
+  double max_speed_m_s = kUnbounded;  //!< inside: ‖(u, v, w)‖ ≤ max_speed_m_s [m/s]
+
+  /// At least one bound is set.
+  [[nodiscard]] bool enabled() const;
+  /// No bound is NaN; roll, pitch and speed bounds are > 0; min_depth_m < max_depth_m.
+  [[nodiscard]] bool valid() const;
+  /// True when the envelope is off, or when φ, θ, z, u, v, w are all finite (a NaN is never inside) and
+  /// every set bound holds (bounds inclusive). η = (x, y, z, φ, θ, ψ), ν = (u, v, w, p, q, r). O(1).
+  [[nodiscard]] bool contains(const core::Vector6& eta, const core::Vector6& nu) const;
+};
+
 struct SupervisorConfig {
   /// Navigation older than this is stale [ns]. Default 20 ms = 20 periods of the 1 kHz navigation stream.
   std::uint64_t nav_timeout_ns = 20'000'000U;
@@ -64,8 +91,10 @@ struct SupervisorConfig {
   /// Consecutive new valid navigation samples needed to leave boot. Default 10 (10 ms at 1 kHz); 0 = leave
   /// boot on the first update().
   std::uint32_t boot_fresh_samples = 10U;
+  /// Bounds on the navigation sample (default: off). Outside: fault when armed, arming refused.
+  VehicleEnvelope envelope{};
 
-  /// Both timeouts must be > 0 and boot_fresh_samples ≤ kMaxBootFreshSamples.
+  /// Both timeouts must be > 0, boot_fresh_samples ≤ kMaxBootFreshSamples and the envelope valid().
   [[nodiscard]] bool valid() const;
   static constexpr std::uint32_t kMaxBootFreshSamples = 1'000'000U;  //!< 1000 s at 1 kHz: beyond is a typo
 };
@@ -84,6 +113,11 @@ struct SupervisorInput {
   /// blocks arming and leaving boot, never a fault by itself (it does not refresh nav_age_ns, so persisting
   /// invalid navigation goes stale). Transport rejects (CRC, alive counter, length) do not set it.
   bool nav_invalid = false;
+  /// nav_eta/nav_nu hold the newest valid navigation sample, the one the law uses this tick (the node sets
+  /// it whenever its navigation is fresh); only then is the vehicle envelope checked.
+  bool nav_sample = false;
+  core::Vector6 nav_eta = core::Vector6::Zero();                           //!< η of that sample [m, rad]
+  core::Vector6 nav_nu = core::Vector6::Zero();                            //!< ν of that sample [m/s, rad/s]
   protocol::OperatorCommand command = protocol::OperatorCommand::kDisarm;  //!< latest EStopArm command
   bool command_new = false;  //!< a new EStopArm frame arrived this tick (only then is it acted on)
   std::uint32_t last_step_faults = core::kFaultNone;  //!< core::FaultFlags of the last law step
@@ -101,6 +135,7 @@ struct SupervisorCounters {
   std::uint32_t estops = 0U;           //!< EStop commands received (in any state)
   std::uint32_t nav_stale_ticks = 0U;  //!< ticks with stale navigation (any state)
   std::uint32_t stalls = 0U;           //!< ticks that observed a stalled loop
+  std::uint32_t envelope_ticks = 0U;   //!< ticks whose navigation sample was outside the envelope (any state)
 };
 
 /// What the loop must do this tick.

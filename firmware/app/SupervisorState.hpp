@@ -25,6 +25,9 @@ enum SupervisorReason : std::uint32_t {
   kReasonCoreFault = 1U << 12,        //!< the last law step reported a fatal core::FaultFlags bit
   kReasonLoopStall = 1U << 13,        //!< now − last completed loop step > stall_timeout_ns
   kReasonConfig = 1U << 14,           //!< the supervisor configuration is invalid (permanent fault)
+  /// The accepted navigation sample lies outside the configured vehicle envelope (|roll|, |pitch|, depth,
+  /// speed; VehicleEnvelope in Supervisor.hpp). Bit 15 of ControllerStatus.FaultFlags (32 bits wide).
+  kReasonEnvelope = 1U << 15,
 };
 
 /// core::FaultFlags that make the law's output untrustworthy: fatal while armed, block arming otherwise.

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 #include <optional>
 #include <vector>
 
@@ -169,6 +170,38 @@ constexpr std::array<Param<F>, 5> kSafety{{
     number<&F::lock_step_stall_timeout_s>("lock_step_stall_timeout_s", Presence::kOptional,
                                           NumberCheck::leftOpen(0.0, 60.0), "s",
                                           "stall_timeout_s in lock-step"),
+}};
+
+using E = app::VehicleEnvelope;
+
+/// One optional [envelope] bound: absent means not checked (the member's default is ±∞, which no file can
+/// write: every number read must be finite).
+template <auto M>
+constexpr Param<E> bound(std::string_view key, NumberCheck check, std::string_view unit,
+                         std::string_view doc) {
+  Param<E> p = number<M>(key, Presence::kOptional, check, unit, doc);
+  p.show = [](const E& /*defaults*/) { return std::string("absent: not checked"); };
+  return p;
+}
+
+// Ranges: what NavState can carry (config/can/auv.dbc: roll ±π, pitch ±π/2, z ±100 km, u, v, w ±50 m/s).
+constexpr double kMaxEnvelopeDepth_m = 1.0e5;
+constexpr double kMaxEnvelopeSpeed_m_s = 50.0;
+
+constexpr std::array<Param<E>, 5> kEnvelope{{
+    bound<&E::max_roll_rad>("max_roll_rad", NumberCheck::leftOpen(0.0, std::numbers::pi), "rad",
+                            "largest accepted |roll| of the navigation sample"),
+    bound<&E::max_pitch_rad>("max_pitch_rad", NumberCheck::leftOpen(0.0, std::numbers::pi / 2.0), "rad",
+                             "largest accepted |pitch| of the navigation sample"),
+    bound<&E::max_depth_m>("max_depth_m", NumberCheck::closed(-kMaxEnvelopeDepth_m, kMaxEnvelopeDepth_m), "m",
+                           "largest accepted depth z (NED, positive down)"),
+    withRangeNote(bound<&E::min_depth_m>("min_depth_m",
+                                         NumberCheck::closed(-kMaxEnvelopeDepth_m, kMaxEnvelopeDepth_m), "m",
+                                         "smallest accepted depth z (e.g. -1: not more than 1 m above the "
+                                         "surface)"),
+                  "in [-100000, 100000], < max_depth_m"),
+    bound<&E::max_speed_m_s>("max_speed_m_s", NumberCheck::leftOpen(0.0, kMaxEnvelopeSpeed_m_s), "m/s",
+                             "largest accepted linear speed |(u, v, w)|"),
 }};
 
 constexpr std::array<Param<F>, 2> kTelemetry{{
@@ -460,6 +493,7 @@ app::ControllerNodeConfig FirmwareConfig::nodeConfig(LoopTiming t) const {
   c.supervisor.nav_timeout_ns = toNs(lock ? lock_step_nav_timeout_s : nav_timeout_s);
   c.supervisor.stall_timeout_ns = toNs(lock ? lock_step_stall_timeout_s : stall_timeout_s);
   c.supervisor.boot_fresh_samples = boot_fresh_samples;
+  c.supervisor.envelope = envelope;
   c.status_every = status_every;
   c.period_ns = toNs(periodS());  // lock-step ESC supervision time = NavTick · period
   return c;
@@ -522,6 +556,18 @@ Loaded<FirmwareConfig> loadFirmware(const std::string& path) {
   DroneCanCheck dronecan_check(dronecan_table ? &*dronecan_table : nullptr,
                                dronecan_node != nullptr ? dronecan_node->as_table() : nullptr, path, errors);
   dronecan_check.readRows(fw.esc.dronecan);
+  if (std::optional<TomlReader> env = root.table("envelope", Presence::kOptional)) {
+    std::array<bool, kEnvelope.size()> ok{};
+    readParams<E>(*env, kEnvelope, fw.envelope, ok);
+    if (ok[2] && ok[3] && env->has("min_depth_m") && env->has("max_depth_m") &&
+        !(fw.envelope.min_depth_m < fw.envelope.max_depth_m)) {
+      env->error("min_depth_m", "must be less than max_depth_m = " + formatNumber(fw.envelope.max_depth_m) +
+                                    " (in " + env->sourceOf("max_depth_m") + env->lineOf("max_depth_m") +
+                                    "), got " + formatNumber(fw.envelope.min_depth_m) +
+                                    env->lineOf("min_depth_m"));
+    }
+    env->finish();
+  }
   root.finish();
 
   const LoopPeriod* period = loop ? &*loop : nullptr;
@@ -574,6 +620,15 @@ void printFirmwareSchema(std::ostream& out) {
     const std::string title = "`[" + std::string(s.name) + "]`" +
                               (s.presence == Presence::kRequired ? " (required)" : " (optional)");
     printSection<F>(out, title, s.doc, s.rows, d);
+    if (s.name == "safety") {
+      printSection<E>(
+          out, "`[envelope]` (optional)",
+          "The vehicle envelope: bounds on the accepted navigation sample (app::VehicleEnvelope, "
+          "docs/architecture.md §7). Outside it the supervisor faults when armed (zero thrust on "
+          "that tick) and refuses to arm (reason Envelope). An absent key is not checked; without "
+          "the table the envelope is off.",
+          kEnvelope, d.envelope);
+    }
     if (s.name == "can") {
       printSection<D>(
           out, "`[dronecan]` (optional, only with `esc_protocol = \"dronecan\"`)",

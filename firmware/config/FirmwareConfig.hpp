@@ -50,6 +50,11 @@ struct FirmwareConfig {
   double lock_step_nav_timeout_s = 0.5;
   double lock_step_stall_timeout_s = 0.5;
 
+  /// [envelope] (optional): bounds on the accepted navigation sample (app::VehicleEnvelope). An absent
+  /// key leaves its bound unchecked, an absent table leaves the envelope off (the supervisor then behaves
+  /// exactly as before the table existed). Outside: fault when armed, arming refused (kReasonEnvelope).
+  app::VehicleEnvelope envelope{};
+
   std::uint32_t telemetry_every = 20U;
   std::uint32_t status_every = 10U;
 

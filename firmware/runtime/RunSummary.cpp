@@ -59,6 +59,7 @@ std::string formatSummary(const RunSummaryInput& in) {
     << "arm_refusals=" << sc.arm_refusals << "\n"
     << "disarms=" << sc.disarms << "\n"
     << "stalls=" << sc.stalls << "\n"
+    << "envelope_ticks=" << sc.envelope_ticks << "\n"
     << "fault_reasons=" << (d.fault_reasons | d.core_faults) << "\n"
     << "telemetry_rows=" << in.telemetry_rows << "\n"
     << "telemetry_dropped=" << l.telemetry_dropped << "\n";

@@ -16,7 +16,7 @@ struct FlagName {
 };
 
 // One row per named bit of app::SupervisorReason and core::FaultFlags (the files named in the header).
-constexpr std::array<FlagName, 12> kFlagNames{{
+constexpr std::array<FlagName, 13> kFlagNames{{
     {core::kFaultNonFiniteInput, "core:NonFiniteInput", "measurement or reference held NaN/Inf"},
     {core::kFaultNonFiniteOutput, "core:NonFiniteOutput", "the controller produced NaN/Inf"},
     {core::kFaultWeightNorm, "core:WeightNorm", "NN weight norm hit the projection limit"},
@@ -29,6 +29,7 @@ constexpr std::array<FlagName, 12> kFlagNames{{
     {app::kReasonCoreFault, "CoreFault", "the last law step reported a fatal core fault"},
     {app::kReasonLoopStall, "LoopStall", "the control loop stalled"},
     {app::kReasonConfig, "Config", "invalid supervisor configuration (permanent fault)"},
+    {app::kReasonEnvelope, "Envelope", "navigation outside the vehicle envelope (roll, pitch, depth, speed)"},
 }};
 
 const FlagName* findFlag(unsigned bit) {

@@ -233,6 +233,10 @@ std::string notTakenHint(con::Verb verb, const auv::protocol::ControllerStatusMs
   if (verb == con::Verb::kArm && has("NavStale")) {
     return "no fresh navigation: is the navigation source (auv_sim, the vehicle's NavState) running?";
   }
+  if (verb == con::Verb::kArm && has("Envelope")) {
+    return "the vehicle is outside the envelope of the firmware file's [envelope] table (roll, pitch, depth "
+           "or speed): bring it back inside, then arm";
+  }
   if (verb == con::Verb::kArm && (has("NavInvalid") || has("LoopStall") || has("CoreFault"))) {
     return "arming is refused while the controller reports these conditions";
   }

@@ -63,6 +63,7 @@ TEST(console_StatusFormat, EveryNamedBitHasItsEnumeratorsNameAndAMeaning) {
       {app::kReasonCoreFault, "CoreFault"},
       {app::kReasonLoopStall, "LoopStall"},
       {app::kReasonConfig, "Config"},
+      {app::kReasonEnvelope, "Envelope"},
   };
   for (unsigned bit = 0U; bit < 32U; ++bit) {
     const auto it = named.find(1U << bit);
