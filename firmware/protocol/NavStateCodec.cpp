@@ -42,6 +42,11 @@ const FixedPoint& NavStateCodec::format(int index) {
 }
 
 EncodeStatus NavStateCodec::encode(const Message& msg, std::uint8_t counter, hal::CanFrame& out) {
+  return encode(msg, counter, out, Overflow::kClamp);
+}
+
+EncodeStatus NavStateCodec::encode(const Message& msg, std::uint8_t counter, hal::CanFrame& out,
+                                   Overflow overflow) {
   for (int i = 0; i < kValues; ++i) {
     if (!std::isfinite(valueAt(msg, i))) {
       return EncodeStatus::kNonFinite;
@@ -55,7 +60,12 @@ EncodeStatus NavStateCodec::encode(const Message& msg, std::uint8_t counter, hal
     if (i == kWireRoll || i == kWireYaw) {
       v = principalAngle(v);  // periodic: the wire carries the principal value
     }
-    const std::int64_t raw = quantize(v, format(i), saturated);
+    bool clamped = false;
+    std::int64_t raw = quantize(v, format(i), clamped);
+    if (clamped && overflow == Overflow::kMark) {
+      raw = raw == format(i).raw_max ? format(i).raw_max + kMarkBeyond : format(i).raw_min - kMarkBeyond;
+    }
+    saturated = saturated || clamped;
     putI32Le(out.data, byteOf(i), static_cast<std::int32_t>(raw));
   }
   e2eProtect(out, counter);

@@ -36,8 +36,22 @@ struct NavStateCodec {
   /// Fixed-point format of value i of the 12 (0–5 η, 6–11 ν). O(1).
   [[nodiscard]] static const FixedPoint& format(int index);
 
+  /// What encode() writes for a value beyond its DBC range.
+  enum class Overflow : std::uint8_t {
+    kClamp,  //!< the nearest end of the range (a plausible, wrong value)
+    /// The out-of-range marker: one LSB beyond the end of the range (raw_max + 1 or raw_min − 1), which
+    /// decode() rejects as kOutOfRange, so every receiver rejects and counts the frame (nav_out_of_range)
+    /// instead of using it. The fixed-point wire's NaN.
+    kMark,
+  };
+  static constexpr std::int64_t kMarkBeyond = 1;  //!< LSBs beyond the range of the kMark marker
+
   /// Pure. kNonFinite (frame untouched) if any value is NaN/Inf; kSaturated if clamped. O(len).
   [[nodiscard]] static EncodeStatus encode(const Message& msg, std::uint8_t counter, hal::CanFrame& out);
+  /// As above; with Overflow::kMark a value beyond its range is written as the out-of-range marker (the
+  /// status is still kSaturated: the frame was written and receivers will reject it). O(len).
+  [[nodiscard]] static EncodeStatus encode(const Message& msg, std::uint8_t counter, hal::CanFrame& out,
+                                           Overflow overflow);
   /// Pure. `out` is written only on kOk. O(len).
   [[nodiscard]] static DecodeStatus decode(const hal::CanFrame& frame, Message& out);
 };

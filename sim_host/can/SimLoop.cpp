@@ -74,6 +74,7 @@ std::string formatSummary(const SimLoopSummary& s) {
   line(o, "tx_would_block", std::uint64_t{s.node.tx.would_block});
   line(o, "tx_errors", std::uint64_t{s.node.tx.errors});
   line(o, "nav_sent", s.node.nav_sent);
+  line(o, "nav_out_of_range", s.node.nav_out_of_range);
   line(o, "esc_feedback_sent", s.node.esc_feedback_sent);
   line(o, "operator_frames", std::uint64_t{s.operator_frames});
   line(o, "late_ticks", s.late_ticks);

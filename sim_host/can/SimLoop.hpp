@@ -68,7 +68,8 @@ struct SimLoopSummary {
 /// The summary file's text: one `key=value` per line. Contract keys: ticks, resends, cmd_accepted,
 /// cmd_bad_length, cmd_bad_crc, cmd_counter_jump, cmd_out_of_range, commands_applied, standby_commands,
 /// rx_unknown_id, tx_would_block, tx_errors; plus mode, end, late_ticks, cmd_stale, ignored_commands,
-/// status_frames, nav_sent, esc_feedback_sent, operator_frames, plant_rows, wall_s; and with DroneCAN ESCs
+/// status_frames, nav_sent, nav_out_of_range (NavState samples sent with the out-of-range marker,
+/// SimNode.hpp), esc_feedback_sent, operator_frames, plant_rows, wall_s; and with DroneCAN ESCs
 /// esc_protocol=dronecan, raw_commands, raw_applied, raw_rejected, esc_status_sent; and when the run
 /// diverged, diverged_t_s, diverged_reason, diverged_eta, diverged_nu.
 [[nodiscard]] std::string formatSummary(const SimLoopSummary& s);

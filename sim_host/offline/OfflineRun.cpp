@@ -141,6 +141,7 @@ OfflineRunResult runOffline(const Scenario& scenario, ControllerKind kind, const
   result.realtime_factor = result.wall_s > 0.0 ? static_cast<double>(ticks_run) * dt / result.wall_s : 0.0;
   result.nav_rejects = rejects(node.navCounters());
   result.cmd_rejects = rejects(sim.commandCounters());
+  result.nav_out_of_range_sent = sim.stats().nav_out_of_range;
   result.final_state = node.last().state;
   result.ok = true;
   return result;

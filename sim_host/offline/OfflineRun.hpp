@@ -35,8 +35,10 @@ struct OfflineRunResult {
   double wall_s = 0.0;           //!< wall-clock time of the loop [s]
   double realtime_factor = 0.0;  //!< simulated seconds per wall-clock second
   std::uint64_t ticks = 0U;
-  std::uint32_t nav_rejects = 0U;          //!< NavState frames the controller rejected (must be 0 offline)
-  std::uint32_t cmd_rejects = 0U;          //!< ThrusterCmd frames the simulator rejected (must be 0 offline)
+  std::uint32_t nav_rejects = 0U;  //!< NavState frames the controller rejected (must be 0 offline)
+  std::uint32_t cmd_rejects = 0U;  //!< ThrusterCmd frames the simulator rejected (must be 0 offline)
+  /// Ticks whose NavState the simulator sent with the out-of-range marker (SimNodeStats::nav_out_of_range)
+  std::uint64_t nav_out_of_range_sent = 0U;
   std::uint64_t unanswered_ticks = 0U;     //!< ticks whose NavState got no ThrusterCmd (must be 0 offline)
   std::uint64_t law_steps = 0U;            //!< ticks the law stepped
   std::uint64_t first_step_tick = kNever;  //!< first tick the law stepped (the arm tick), kNever if none

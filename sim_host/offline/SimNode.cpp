@@ -177,9 +177,14 @@ void SimNode::publish(std::uint64_t tick) {
   nav_msg_.tick = static_cast<std::uint32_t>(tick);
   have_nav_ = false;
   hal::CanFrame frame{};
-  if (protocol::NavStateCodec::encode(nav_msg_, nav_counter_.next(), frame) ==
-      protocol::EncodeStatus::kNonFinite) {
+  // Never a clamped value: beyond the DBC range the frame carries the out-of-range marker (SimNode.hpp).
+  const protocol::EncodeStatus st = protocol::NavStateCodec::encode(nav_msg_, nav_counter_.next(), frame,
+                                                                    protocol::NavStateCodec::Overflow::kMark);
+  if (st == protocol::EncodeStatus::kNonFinite) {
     return;  // a diverged plant publishes nothing; the controller goes stale and stops the thrusters
+  }
+  if (st == protocol::EncodeStatus::kSaturated) {
+    ++stats_.nav_out_of_range;
   }
   have_nav_ = true;
   ++stats_.nav_sent;
@@ -191,7 +196,8 @@ bool SimNode::republish() {
     return false;
   }
   hal::CanFrame frame{};
-  if (protocol::NavStateCodec::encode(nav_msg_, nav_counter_.next(), frame) ==
+  if (protocol::NavStateCodec::encode(nav_msg_, nav_counter_.next(), frame,
+                                      protocol::NavStateCodec::Overflow::kMark) ==
       protocol::EncodeStatus::kNonFinite) {
     return false;
   }

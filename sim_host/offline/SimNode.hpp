@@ -57,6 +57,9 @@ struct SimNodeStats {
   std::uint64_t ignored_commands = 0U;  //!< valid ThrusterCmd frames not applied (other tick, or a duplicate)
   std::uint64_t nav_sent = 0U;          //!< NavState frames handed to the port (resends included)
   std::uint64_t nav_resends = 0U;       //!< republish() calls that sent a frame
+  /// Ticks whose NavState carried the out-of-range marker because a value of the sample lay beyond the
+  /// DBC range (see publish(): the controller rejects the frame instead of flying on a clamped value).
+  std::uint64_t nav_out_of_range = 0U;
   std::uint64_t esc_feedback_sent = 0U;  //!< EscFeedback frames handed to the port
   std::uint64_t status_frames = 0U;    //!< ControllerStatus frames seen (not decoded: the plant ignores them)
   hal::TxCounters tx{};                //!< sends that were dropped (queue full) or refused (port down)
@@ -83,6 +86,13 @@ class SimNode {
 
   /// Operator frame of tick k (if any), EscFeedback (every kEscFeedbackEvery ticks), then sample the
   /// current and the sensors at tick k and send NavState{η̃, ν̃, k}. O(1).
+  /// A sample with a value beyond NavState's DBC range (|u| > 50 m/s, |pitch| > π/2, a position beyond
+  /// 100 km, ...) is not clamped: it goes out with that value as the out-of-range marker
+  /// (NavStateCodec::Overflow::kMark), so the controller rejects it as out of range (NavInvalid, counted
+  /// in nav_out_of_range) and its navigation goes stale instead of tracking a plausible, wrong value; the
+  /// tick is counted in SimNodeStats::nav_out_of_range. Why a marker and not silence: the controller then
+  /// knows why navigation stopped (reject counter, ControllerStatus), and the alive counter stays in step.
+  /// A non-finite sample (a diverged plant) still sends nothing.
   void publish(std::uint64_t tick);
   /// Send the last NavState again, unchanged but with a new alive counter (lock-step answer timeout).
   /// Nothing is sampled again, so a resend does not change the run. False if there is nothing to resend
