@@ -23,6 +23,19 @@ set(AUV_CONFIG_DIR ${PROJECT_SOURCE_DIR}/config)
 # cross build: the build machines have no binfmt_misc handler for target binaries (docs/vehicle-computer.md).
 string(JOIN " " AUV_TEST_EMULATOR ${CMAKE_CROSSCOMPILING_EMULATOR})
 
+# One precompiled header for the GoogleTest programs: GoogleTest and Eigen's dense and SVD headers, which
+# every test program parses. Compiling a test program is most of the build (68 % of the release preset's
+# compile time, CI's hour); the header takes about 28 % off each (ThrusterEffectivenessTest.cpp: 35.8 s →
+# 25.7 s of CPU). GCC uses a precompiled header only where the macros it depends on are defined the same, and
+# CMake adds -Winvalid-pch, so with -Werror a program that differs (e.g. without the Eigen definitions
+# auv_core and auv_protocol give their users) fails to build instead of silently parsing the headers again.
+add_library(auv_test_pch STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/TestPch.cpp)
+target_link_libraries(auv_test_pch PRIVATE auv_core GTest::gtest auv_warnings)
+target_compile_definitions(auv_test_pch PRIVATE
+  AUV_TEST_DATA_DIR="${AUV_TEST_DATA_DIR}" AUV_CONFIG_DIR="${AUV_CONFIG_DIR}"
+  AUV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AUV_TEST_EMULATOR="${AUV_TEST_EMULATOR}")
+target_precompile_headers(auv_test_pch PRIVATE <gtest/gtest.h> <Eigen/Dense> <Eigen/SVD>)
+
 # auv_add_gtests(DIR <folder> LIBS <libs...> [LABELS <labels...>])
 function(auv_add_gtests)
   cmake_parse_arguments(ARG "" "DIR" "LIBS;LABELS" ${ARGN})
@@ -37,6 +50,17 @@ function(auv_add_gtests)
     target_compile_definitions(${name} PRIVATE
       AUV_TEST_DATA_DIR="${AUV_TEST_DATA_DIR}" AUV_CONFIG_DIR="${AUV_CONFIG_DIR}"
       AUV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AUV_TEST_EMULATOR="${AUV_TEST_EMULATOR}")
+    # A program that changes what those headers see before it includes them (#undef NDEBUG for Eigen's
+    # asserts, its own EIGEN_ or GTEST_ macros) must parse them itself: the precompiled header comes first,
+    # so its #define would be too late (ThrusterEffectivenessDeathTest.NoMallocSwitchIsLive caught this).
+    file(STRINGS ${src} own_macros REGEX "^#[ \t]*(undef|define)[ \t]+(NDEBUG|EIGEN_|eigen_|GTEST_)")
+    if(NOT own_macros)
+      target_precompile_headers(${name} REUSE_FROM auv_test_pch)
+    endif()
+    # GCC 12 at -O3 reports std::string's inlined memcpy (operator+ on a temporary) as out of bounds
+    # (-Warray-bounds, -Wstringop-overflow; GCC bug 105651). Without a precompiled header the report is in
+    # a system header and suppressed; through one it is not. The firmware and simulator keep both warnings.
+    target_compile_options(${name} PRIVATE -Wno-array-bounds -Wno-stringop-overflow)
     gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
   endforeach()
 endfunction()
