@@ -11,9 +11,9 @@
 //
 // What it does: it wraps libc's setsockopt. A call that succeeds, or fails for any other reason, or at any
 // other level, is returned unchanged. Only when the real call fails with ENOPROTOOPT at level SOL_CAN_RAW
-// or SOL_SOCKET does the shim pass the same socket (SCM_RIGHTS, which qemu-user does translate) with the level, option
-// name and option bytes to a native helper on the Unix socket named by AUV_SOCKOPT_HELPER. The helper
-// calls setsockopt on that socket in the kernel and answers with the result and errno, which the shim
+// or SOL_SOCKET does the shim pass the same socket (SCM_RIGHTS, which qemu-user does translate) with the
+// level, option name and option bytes to a native helper on the Unix socket named by AUV_SOCKOPT_HELPER. The
+// helper calls setsockopt on that socket in the kernel and answers with the result and errno, which the shim
 // returns as its own. The socket is the same open file in both processes, so the option lands on the
 // socket auv_fw goes on to bind and use. Everything else the firmware does (open, bind, reconnect, every
 // frame it reads and writes) is the aarch64 code itself.
@@ -35,7 +35,7 @@
 
 namespace {
 
-constexpr int kSolCanRaw = 101;              // SOL_CAN_RAW = SOL_CAN_BASE (100) + CAN_RAW (1), linux/can.h
+constexpr int kSolCanRaw = 101;               // SOL_CAN_RAW = SOL_CAN_BASE (100) + CAN_RAW (1), linux/can.h
 constexpr std::size_t kMaxOptionBytes = 512;  // 64 CAN filters of 8 bytes: more than SocketCanPort sets
 
 /// The request: three 32-bit words (level, option name, option length), then the option bytes.
@@ -108,9 +108,10 @@ int forward(const char* helper_path, int fd, int level, int name, const void* va
 
   Answer answer{};
   // sockaddr_un → sockaddr is the socket API's own calling convention.
-  const bool ok = ::connect(link, reinterpret_cast<const sockaddr*>(&address), address_length) == 0 &&  // NOLINT
-                  ::sendmsg(link, &message, MSG_NOSIGNAL) == static_cast<ssize_t>(part.iov_len) &&
-                  ::recv(link, &answer, sizeof(answer), 0) == static_cast<ssize_t>(sizeof(answer));
+  const bool ok =
+      ::connect(link, reinterpret_cast<const sockaddr*>(&address), address_length) == 0 &&  // NOLINT
+      ::sendmsg(link, &message, MSG_NOSIGNAL) == static_cast<ssize_t>(part.iov_len) &&
+      ::recv(link, &answer, sizeof(answer), 0) == static_cast<ssize_t>(sizeof(answer));
   const int forward_error = errno;
   static_cast<void>(::close(link));
   if (!ok) {
