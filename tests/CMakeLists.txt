@@ -58,7 +58,7 @@ function(auv_add_gtests)
       target_precompile_headers(${name} REUSE_FROM auv_test_pch)
     endif()
     # GCC 12 at -O3 reports std::string's inlined memcpy (operator+ on a temporary) as out of bounds
-    # (-Warray-bounds, -Wstringop-overflow; GCC bug 105651). Without a precompiled header the report is in
+    # (-Warray-bounds, -Wstringop-overflow; a false positive known to GCC's developers). Without a precompiled header the report is in
     # a system header and suppressed; through one it is not. The firmware and simulator keep both warnings.
     target_compile_options(${name} PRIVATE -Wno-array-bounds -Wno-stringop-overflow)
     gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)

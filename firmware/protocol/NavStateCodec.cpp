@@ -41,10 +41,6 @@ const FixedPoint& NavStateCodec::format(int index) {
   }
 }
 
-EncodeStatus NavStateCodec::encode(const Message& msg, std::uint8_t counter, hal::CanFrame& out) {
-  return encode(msg, counter, out, Overflow::kClamp);
-}
-
 EncodeStatus NavStateCodec::encode(const Message& msg, std::uint8_t counter, hal::CanFrame& out,
                                    Overflow overflow) {
   for (int i = 0; i < kValues; ++i) {

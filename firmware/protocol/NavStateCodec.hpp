@@ -46,12 +46,11 @@ struct NavStateCodec {
   };
   static constexpr std::int64_t kMarkBeyond = 1;  //!< LSBs beyond the range of the kMark marker
 
-  /// Pure. kNonFinite (frame untouched) if any value is NaN/Inf; kSaturated if clamped. O(len).
-  [[nodiscard]] static EncodeStatus encode(const Message& msg, std::uint8_t counter, hal::CanFrame& out);
-  /// As above; with Overflow::kMark a value beyond its range is written as the out-of-range marker (the
-  /// status is still kSaturated: the frame was written and receivers will reject it). O(len).
+  /// Pure. kNonFinite (frame untouched) if any value is NaN/Inf; kSaturated if a value was beyond its range,
+  /// which is then written as `overflow` says: clamped, or as the out-of-range marker (the frame is written
+  /// and receivers will reject it). O(len).
   [[nodiscard]] static EncodeStatus encode(const Message& msg, std::uint8_t counter, hal::CanFrame& out,
-                                           Overflow overflow);
+                                           Overflow overflow = Overflow::kClamp);
   /// Pure. `out` is written only on kOk. O(len).
   [[nodiscard]] static DecodeStatus decode(const hal::CanFrame& frame, Message& out);
 };
