@@ -28,6 +28,7 @@ ControllerNode::ControllerNode(hal::CanPort& port, ControlLaw& law, ActuatorOutp
       config_(config),
       supervisor_(config.supervisor),
       nav_rx_(config.supervisor.nav_timeout_ns),
+      nav_gate_(config.nav_gate, config.period_ns, config.supervisor.nav_timeout_ns),
       // Operator commands are acted on when they arrive (command_new); the channel's timeout only bounds how
       // long the latest one may be read back. An AUV does not need an operator link to keep running.
       op_rx_(config.supervisor.nav_timeout_ns),
@@ -61,9 +62,24 @@ void ControllerNode::drain(std::uint64_t now_ns) {
   }
 }
 
-void ControllerNode::onNav(protocol::RxResult r, std::uint64_t /*now_ns*/) {
-  nav_new_ = nav_new_ || r == protocol::RxResult::kAccepted;
-  nav_invalid_ = nav_invalid_ || r == protocol::RxResult::kOutOfRange;
+void ControllerNode::onNav(protocol::RxResult r, std::uint64_t now_ns) {
+  bool accepted = r == protocol::RxResult::kAccepted;
+  bool invalid = r == protocol::RxResult::kOutOfRange;
+  if (accepted && nav_gate_.enabled()) {
+    // The channel has just accepted it (age 0): judge it, and keep it only if it passes.
+    protocol::NavStateMsg msg{};
+    static_cast<void>(nav_rx_.latest(now_ns, msg));
+    if (passes(nav_gate_.check(msg.eta, msg.nu, msg.tick, now_ns))) {
+      held_nav_ = msg;
+      held_ns_ = now_ns;
+      have_held_ = true;
+    } else {
+      accepted = false;
+      invalid = true;  // implausible: handled as invalid content (see the file comment of the header)
+    }
+  }
+  nav_new_ = nav_new_ || accepted;
+  nav_invalid_ = nav_invalid_ || invalid;
 }
 
 void ControllerNode::onOperator(protocol::RxResult r, std::uint64_t now_ns) {
@@ -103,7 +119,18 @@ const NodeTelemetry& ControllerNode::tick(std::uint64_t now_ns, const LoopTiming
   drain(now_ns);
 
   protocol::NavStateMsg nav{};
-  const bool fresh = nav_rx_.latest(now_ns, nav) == protocol::Freshness::kFresh;
+  bool fresh = nav_rx_.latest(now_ns, nav) == protocol::Freshness::kFresh;
+  bool have_nav = nav_rx_.hasData();
+  std::uint64_t nav_age_ns = have_nav ? nav_rx_.ageNs(now_ns) : 0U;
+  if (nav_gate_.enabled()) {
+    // The node's navigation is the last sample the gate passed, aged from its own receive time: the
+    // channel's newest may be a rejected one, which must neither be flown on nor refresh freshness. (The
+    // read above still counts the channel's stale reads as without the gate.)
+    have_nav = have_held_;
+    nav_age_ns = (have_held_ && now_ns > held_ns_) ? now_ns - held_ns_ : 0U;
+    fresh = have_held_ && nav_age_ns <= config_.supervisor.nav_timeout_ns;
+    nav = fresh ? held_nav_ : protocol::NavStateMsg{};
+  }
   const bool new_sample = fresh && nav_new_ && (!have_answered_ || nav.tick != last_answered_tick_);
   const bool repeated_sample = fresh && nav_new_ && !new_sample;  // a resend of the sample last answered
   if (health_ != nullptr && (config_.lock_step ? new_sample : true)) {
@@ -117,7 +144,7 @@ const NodeTelemetry& ControllerNode::tick(std::uint64_t now_ns, const LoopTiming
   SupervisorInput in;
   in.now_ns = now_ns;
   in.nav_fresh_valid = fresh && nav_new_;
-  in.nav_age_ns = nav_rx_.hasData() ? nav_rx_.ageNs(now_ns) : SupervisorInput::kNavNever;
+  in.nav_age_ns = have_nav ? nav_age_ns : SupervisorInput::kNavNever;
   in.nav_invalid = nav_invalid_;
   // The sample the law would use this tick is the one checked against the vehicle envelope, so a sample
   // outside it faults before it is flown on (zero command on this tick).

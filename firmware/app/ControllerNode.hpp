@@ -19,6 +19,13 @@
 // reference starts where the vehicle is and the NN weights start from their configured initial values, so
 // every armed period starts bumpless and the same way (a re-arm after a fault does not inherit weights that
 // were adapting while the fault developed).
+// Navigation plausibility gate (NavPlausibility.hpp, ControllerNodeConfig::nav_gate): with a rule set, every
+// NavState sample the channel accepted is judged against the last sample the gate accepted. A rejected
+// sample is treated as an invalid one (SupervisorInput::nav_invalid: NavInvalid in ControllerStatus, arming
+// refused, never a fault by itself), counted in navGate().counters(), and not used: the node's navigation
+// sample and its age stay those of the last accepted sample, so the law flies on it and a glitch that
+// persists goes stale and faults after nav_timeout (docs/architecture.md §7). In lock-step a rejected
+// sample is not answered, like an out-of-range one. With no rule set the gate is not consulted at all.
 #pragma once
 
 #include <array>
@@ -29,6 +36,7 @@
 #include "app/ActuatorOutput.hpp"
 #include "app/ControlLaw.hpp"
 #include "app/EscHealth.hpp"
+#include "app/NavPlausibility.hpp"
 #include "app/Supervisor.hpp"
 #include "hal/CanPort.hpp"
 #include "protocol/AliveCounter.hpp"
@@ -48,6 +56,9 @@ struct ControllerNodeConfig {
   std::uint32_t status_every = 10U;  //!< ControllerStatus every N iterations (10 → 100 Hz at 1 kHz); ≥ 1
   std::uint64_t esc_timeout_ns = 50'000'000U;  //!< EscFeedback older than this is stale [ns] (README: 50 ms)
   std::uint64_t period_ns = 1'000'000U;  //!< loop period [ns]: lock-step supervision time = NavTick · period
+  /// The navigation plausibility gate's bounds (default: off). Its stale window is supervisor.nav_timeout_ns
+  /// and its sample period period_ns.
+  NavGateConfig nav_gate{};
 };
 
 /// Loop timing the caller measured (auv_fw's loop; zeros offline). Reported in ControllerStatus.
@@ -117,6 +128,8 @@ class ControllerNode {
   [[nodiscard]] const protocol::RxCounters& navCounters() const { return nav_rx_.counters(); }
   [[nodiscard]] const protocol::RxCounters& operatorCounters() const { return op_rx_.counters(); }
   [[nodiscard]] const protocol::RxCounters& escCounters() const { return esc_rx_.counters(); }
+  /// The navigation plausibility gate (its counters: samples rejected by which rule).
+  [[nodiscard]] const NavPlausibility& navGate() const { return nav_gate_; }
   /// Every receive counter summed, frames for nobody included (the ControllerStatus receive summary).
   [[nodiscard]] protocol::RxCounters rxTotal() const { return rx_.total(); }
   /// Frames that are none of ours (unknown 11-bit IDs, every extended frame).
@@ -151,6 +164,10 @@ class ControllerNode {
   ControllerNodeConfig config_;
   Supervisor supervisor_;
   protocol::RxChannel<protocol::NavStateCodec> nav_rx_;
+  NavPlausibility nav_gate_;
+  bool have_held_ = false;            //!< held_nav_ holds a sample the gate passed (gate on only)
+  protocol::NavStateMsg held_nav_{};  //!< the last sample the gate passed: the node's navigation (gate on)
+  std::uint64_t held_ns_ = 0U;        //!< its receive time [ns]
   protocol::RxChannel<protocol::EStopArmCodec> op_rx_;
   protocol::RxChannel<protocol::EscFeedbackCodec> esc_rx_;
   Dispatcher rx_{};
