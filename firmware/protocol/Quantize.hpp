@@ -17,17 +17,23 @@ struct FixedPoint {
   std::int64_t raw_max;
 };
 
-/// Quantise one finite value; clamps to [raw_min, raw_max] and sets `saturated` when it had to.
+/// Quantise one finite value; clamps to [raw_min, raw_max] and sets `saturated` when it had to (the value
+/// lies half an LSB or more beyond a range end).
 /// Precondition: std::isfinite(value) (the encoders check first). O(1).
 [[nodiscard]] inline std::int64_t quantize(double value, const FixedPoint& fp, bool& saturated) {
   const double scaled = value * fp.scale;
+  // Saturation is decided on the value llround() would give, not on `scaled` itself: a value within half an
+  // LSB of a range end rounds onto it and is representable. The range end itself can scale to just past it
+  // (EscFeedback's 3276.7 N · 10 = 32767.000000000004 in doubles), and reporting that as clamped made a
+  // decoded message re-encode as kSaturated (found by tests/fuzz fuzz_frames, docs/fuzzing.md §6).
+  // hi + 0.5 and lo − 0.5 are exact: every raw range here is far below 2^52.
   const auto lo = static_cast<double>(fp.raw_min);
   const auto hi = static_cast<double>(fp.raw_max);
-  if (scaled > hi) {
+  if (scaled >= hi + 0.5) {
     saturated = true;
     return fp.raw_max;
   }
-  if (scaled < lo) {
+  if (scaled <= lo - 0.5) {
     saturated = true;
     return fp.raw_min;
   }
