@@ -1,5 +1,12 @@
 # tests/ mirrors the source tree. Each *Test.cpp is its own GoogleTest executable (so a crash in one
 # cannot hide another); folders pick the libraries they link. Labels: unit, closedloop, hil.
+# AUV_FUZZ (preset fuzz, clang-14): only the libFuzzer programs of tests/fuzz are built (docs/fuzzing.md); every
+# other build adds tests/fuzz below for the corpus replay (label unit) and its regression tests.
+option(AUV_FUZZ "Build the libFuzzer targets of tests/fuzz instead of the test suite (clang)" OFF)
+if(AUV_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 # Cross builds (toolchain/*-linux-*.cmake): Debian's libgtest-dev holds host (amd64) archives only, and
 # find_package(GTest) does not take them for the target, so GoogleTest is built from the sources Debian ships
 # in /usr/src/googletest (package googletest); its CMake creates the GTest::gtest / GTest::gtest_main aliases.
@@ -98,7 +105,7 @@ endif()
 add_subdirectory(m7)  # host half of the bare-metal M7 image comparison (docs/m7-image.md)
 
 # Folders with their own rules (scripts, CLI tests, closed loop) add a CMakeLists.txt.
-foreach(sub tools sim_host/offline sim_host/campaign soak bench hil docs)
+foreach(sub tools sim_host/offline sim_host/campaign soak bench hil docs fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()
