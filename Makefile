@@ -157,6 +157,26 @@ demo: build
 bench: build
 	./tests/bench/run.sh $(BUILD_DIR)
 
+# make fuzz — coverage-guided fuzzing with libFuzzer (docs/fuzzing.md): configures and builds the fuzz preset
+# (clang-14, ASan + UBSan, tests/fuzz only) and runs fuzz_frames, fuzz_config and fuzz_node one after the other
+# for FUZZ_SECONDS each under nice (tests/fuzz/run_fuzz.sh), printing executions, coverage (cov/ft) and
+# crashes per target; findings go to build/fuzz/findings/<target>/ and any finding fails the run. Not in make
+# test or make check-all (docs/fuzzing.md §5 has the build and run times); `make test` replays the committed
+# corpus with GCC instead (Fuzz.*.ReplayCorpus, label unit). FUZZ_PACKAGES: clang-14 and its libFuzzer and
+# sanitizer runtimes (libclang_rt.fuzzer-x86_64.a is in libclang-rt-14-dev, only recommended by clang-14),
+# llvm-14 for the symbolizer of the reports.
+FUZZ_PACKAGES := clang-14 libclang-rt-14-dev llvm-14
+FUZZ_SECONDS ?= 120
+FUZZ_TARGETS ?= fuzz_frames fuzz_config fuzz_node
+.PHONY: deps-fuzz fuzz
+deps-fuzz: deps
+	$(call install-missing,$(FUZZ_PACKAGES))
+
+fuzz: deps-fuzz
+	cmake --preset fuzz >/dev/null
+	nice -n 10 cmake --build --preset fuzz -j $(JOBS)
+	FUZZ_SECONDS=$(FUZZ_SECONDS) tests/fuzz/run_fuzz.sh build/fuzz $(FUZZ_TARGETS)
+
 # make campaign — Monte-Carlo robustness campaign (docs/campaign.md §7): CAMPAIGN_DRAWS draws of
 # CAMPAIGN_SCENARIO shortened to CAMPAIGN_DURATION_S (60 s transient + 90 s measured on the vehicle scenario;
 # 200 draws x nn/pd/ct take about a quarter of an hour on two cores), every core, into build/campaign/.
