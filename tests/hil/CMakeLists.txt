@@ -83,6 +83,35 @@ if(TARGET auv_fw AND TARGET auv_sim AND TARGET auv_offline)
   endforeach()
 endif()
 
+# The HIL soak (tests/hil/hil_soak.py): the offline soak's scenario (tests/soak/soak.cmake) in lock-step over
+# vcan, every counter, telemetry row and weight checked, == auv_offline byte for byte. Off by default, because
+# make test runs every registered test and CI's hour is full (tests/hil/README.md has the measured times):
+# AUV_HIL_SOAK registers hil.soak (10 simulated minutes, `make hil-soak` runs the same script directly, in
+# make check-all), AUV_HIL_SOAK_SHORT hil.soak.short (1 simulated minute). Both labelled hil;soak, so
+# `ctest -L soak` runs them with the offline soak left out (label closedloop).
+option(AUV_HIL_SOAK "HIL soak: 10 simulated minutes of lock-step over vcan (tests/hil/hil_soak.py)" OFF)
+option(AUV_HIL_SOAK_SHORT "HIL soak, 1 simulated minute (tests/hil/hil_soak.py --duration-s 60)" OFF)
+if(TARGET auv_fw AND TARGET auv_sim AND TARGET auv_offline)
+  set(soak_runs)
+  if(AUV_HIL_SOAK)
+    list(APPEND soak_runs "soak|600|9000")  # name|simulated s|CTest TIMEOUT (above the script's own bounds)
+  endif()
+  if(AUV_HIL_SOAK_SHORT)
+    list(APPEND soak_runs "soak.short|60|1800")
+  endif()
+  foreach(run IN LISTS soak_runs)
+    string(REPLACE "|" ";" run ${run})
+    list(GET run 0 name)
+    list(GET run 1 duration)
+    list(GET run 2 timeout)
+    add_test(NAME hil.${name}
+      COMMAND ${AUV_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/hil_soak.py --duration-s ${duration}
+              --fw $<TARGET_FILE:auv_fw> --sim $<TARGET_FILE:auv_sim> --offline $<TARGET_FILE:auv_offline>
+              --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/work/${name})
+    set_tests_properties(hil.${name} PROPERTIES LABELS "hil;soak" TIMEOUT ${timeout} RESOURCE_LOCK auv_hil_uml)
+  endforeach()
+endif()
+
 # Group h: the cross-built aarch64 auv_fw (the binary the arm64 package ships) under qemu-aarch64 inside the
 # CAN part, lock-step against this build's auv_sim, compared byte for byte with this build's auv_offline
 # (docs/vehicle-computer.md). Debian 12's qemu-user (7.2; 10.0 from bookworm-backports too) answers every
