@@ -69,7 +69,7 @@ void ControllerNode::onNav(protocol::RxResult r, std::uint64_t now_ns) {
     // The channel has just accepted it (age 0): judge it, and keep it only if it passes.
     protocol::NavStateMsg msg{};
     static_cast<void>(nav_rx_.latest(now_ns, msg));
-    if (passes(nav_gate_.check(msg.eta, msg.nu, msg.tick, now_ns))) {
+    if (passes(nav_gate_.check(msg.eta, msg.nu, msg.tick))) {
       held_nav_ = msg;
       held_ns_ = now_ns;
       have_held_ = true;
@@ -157,6 +157,11 @@ const NodeTelemetry& ControllerNode::tick(std::uint64_t now_ns, const LoopTiming
   in.last_step_output_finite = last_step_finite_;
   in.last_step_ns = timing.last_iteration_done_ns;
   const SupervisorDecision& decision = supervisor_.update(in);
+  if ((decision.conditions & kReasonNavStale) != 0U) {
+    // Stale navigation has been seen (and acted on) on this tick: the gate's reference no longer counts, the
+    // next sample seeds it (NavPlausibility.hpp: a re-seed in the same tick would hide the stale fault).
+    nav_gate_.reseed();
+  }
   if (decision.transitioned && decision.state == SupervisorState::kArmed) {
     // Reset on the first step after arming, with that step's measurement: the Arm frame and the next sample
     // may arrive in different iterations (SocketCAN) or in one (in-process bus) — both reset at the same

@@ -60,16 +60,14 @@ NavPlausibility::NavPlausibility(const NavGateConfig& config, std::uint64_t peri
       valid_(config.valid() && period_ns > 0U),
       enabled_(config.enabled()),
       period_s_(static_cast<double>(period_ns) / kNsPerS),
-      stale_ns_(stale_ns),
-      // The reference is at most stale_ns old when it is compared, so at most stale/period + 1 samples lie
-      // between it and the sample judged; a larger tick difference (a sender that restarted its count) is
-      // clamped to it instead of widening the bounds without limit.
+      // The reference is at most stale_ns old when it is compared (the node re-seeds on stale), so at most
+      // stale/period + 1 samples lie between it and the sample judged; a larger tick difference (a sender
+      // that restarted its count) is clamped to it instead of widening the bounds without limit.
       max_gap_(period_ns > 0U ? static_cast<std::uint32_t>(
                                     std::min<std::uint64_t>(stale_ns / period_ns + 1U, 0xFFFF'FFFFU))
                               : 1U) {}
 
-NavVerdict NavPlausibility::check(const core::Vector6& eta, const core::Vector6& nu, std::uint32_t tick,
-                                  std::uint64_t now_ns) {
+NavVerdict NavPlausibility::check(const core::Vector6& eta, const core::Vector6& nu, std::uint32_t tick) {
   if (!valid_) {
     protocol::saturatingIncrement(counters_.config);
     return NavVerdict::kRejectedConfig;
@@ -90,14 +88,12 @@ NavVerdict NavPlausibility::check(const core::Vector6& eta, const core::Vector6&
     return NavVerdict::kFrozen;
   }
 
-  // Seed: nothing to compare with, or the reference is older than the stale window (or from the future:
-  // a clock that went back cannot say how old it is).
-  if (!have_ref_ || now_ns < ref_ns_ || now_ns - ref_ns_ > stale_ns_) {
+  // Seed: nothing to compare with (first sample, or navigation went stale: reseed()).
+  if (!have_ref_) {
     have_ref_ = true;
     ref_eta_ = eta;
     ref_nu_ = nu;
     ref_tick_ = tick;
-    ref_ns_ = now_ns;
     protocol::saturatingIncrement(counters_.seeded);
     return NavVerdict::kSeeded;
   }
@@ -145,7 +141,6 @@ NavVerdict NavPlausibility::check(const core::Vector6& eta, const core::Vector6&
   ref_eta_ = eta;
   ref_nu_ = nu;
   ref_tick_ = tick;
-  ref_ns_ = now_ns;
   protocol::saturatingIncrement(counters_.accepted);
   return NavVerdict::kAccepted;
 }

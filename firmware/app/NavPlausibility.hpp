@@ -23,9 +23,11 @@
 // A bound left at its default (+∞; frozen_samples 0) is not checked; with none set the gate is off and the
 // node behaves bit for bit as without it. The first failing rule names the verdict; a NaN fails every rule.
 //
-// Seeding: the first sample after construction, and the first sample after the reference has aged beyond
-// the stale window (nav_timeout: the supervisor has then seen stale navigation, a fault when armed), is
-// taken as the reference without comparison — there is nothing trustworthy to compare it with.
+// Seeding: the first sample after construction, and the first sample after reseed(), is taken as the
+// reference without comparison — there is nothing trustworthy to compare it with. The node calls reseed()
+// on every tick the supervisor observes stale navigation (age > nav_timeout; a fault when armed), after
+// that tick's supervision, so the stale condition is always seen before a re-seed can refresh the
+// navigation (re-seeding on the gate's own clock in the same tick would hide the stale fault).
 // A rejected sample does not become the reference and does not refresh the navigation age (the node keeps
 // the reference as its navigation sample), so a glitch that persists goes stale and faults through the
 // supervisor's nav_timeout path. Consequences, chosen on purpose:
@@ -63,7 +65,7 @@ struct NavGateConfig {
 
 /// What the gate decided about one sample.
 enum class NavVerdict : std::uint8_t {
-  kSeeded,          //!< taken as the reference without comparison (first sample, or after stale)
+  kSeeded,          //!< taken as the reference without comparison (first sample, or after reseed())
   kAccepted,        //!< every rule held: the new reference
   kPositionJump,    //!< rejected: position step
   kAttitudeJump,    //!< rejected: attitude step
@@ -106,17 +108,17 @@ struct NavGateWorst {
 class NavPlausibility {
  public:
   /// period_ns: the navigation sample period (the loop period) [ns]; stale_ns: the navigation timeout
-  /// after which the reference no longer counts and the next sample seeds [ns].
+  /// (nav_timeout) [ns], which bounds n: a reference older than that has been re-seeded.
   NavPlausibility(const NavGateConfig& config, std::uint64_t period_ns, std::uint64_t stale_ns);
 
   [[nodiscard]] bool enabled() const { return enabled_; }
 
-  /// Judge one sample that the NavState channel accepted at now_ns (η [m, rad], ν [m/s, rad/s], its
-  /// NavState.Tick). O(1): one rotation matrix per end, no loop beyond the six components.
-  NavVerdict check(const core::Vector6& eta, const core::Vector6& nu, std::uint32_t tick,
-                   std::uint64_t now_ns);
+  /// Judge one sample that the NavState channel accepted (η [m, rad], ν [m/s, rad/s], its NavState.Tick).
+  /// O(1): one rotation matrix per end, no loop beyond the six components.
+  NavVerdict check(const core::Vector6& eta, const core::Vector6& nu, std::uint32_t tick);
 
-  /// Forget the reference (the next sample seeds); the frozen detector and the counters are kept. O(1).
+  /// Forget the reference (the next sample seeds): navigation went stale. The frozen detector and the
+  /// counters are kept. O(1).
   void reseed() { have_ref_ = false; }
 
   [[nodiscard]] const NavGateCounters& counters() const { return counters_; }
@@ -128,14 +130,12 @@ class NavPlausibility {
   bool valid_;
   bool enabled_;
   double period_s_;
-  std::uint64_t stale_ns_;
   std::uint32_t max_gap_;  //!< n is clamped to this: the samples that fit in the stale window
 
   bool have_ref_ = false;
   core::Vector6 ref_eta_ = core::Vector6::Zero();
   core::Vector6 ref_nu_ = core::Vector6::Zero();
   std::uint32_t ref_tick_ = 0U;
-  std::uint64_t ref_ns_ = 0U;
 
   bool have_prev_ = false;  //!< the frozen detector's previous received sample
   core::Vector6 prev_eta_ = core::Vector6::Zero();

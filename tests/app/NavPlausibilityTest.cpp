@@ -1,6 +1,6 @@
 // NavPlausibilityTest.cpp — the navigation plausibility gate on its own (app/NavPlausibility.hpp): each rule
 // at its bound and just beyond it, the yaw wrap through ±π, the scaling with the samples since the
-// reference, seeding (first sample, after the stale window), the frozen detector with N−1 and N identical
+// reference, seeding (first sample, after reseed()), the frozen detector with N−1 and N identical
 // samples, resends, and the configuration checks.
 #include "app/NavPlausibility.hpp"
 
@@ -23,7 +23,7 @@ constexpr double kDt = 1e-3;                     // [s]
 struct Stream {
   explicit Stream(const NavGateConfig& c) : gate(c, kPeriodNs, kStaleNs) {}
   NavVerdict send(const core::Vector6& eta, const core::Vector6& nu) {
-    const NavVerdict v = gate.check(eta, nu, tick, tick * kPeriodNs);
+    const NavVerdict v = gate.check(eta, nu, tick);
     ++tick;
     return v;
   }
@@ -66,7 +66,7 @@ TEST(NavPlausibility, InvalidConfigurations) {
   // An invalid gate rejects everything (never a silent pass).
   c.max_position_step_m = 0.01;
   NavPlausibility gate(c, kPeriodNs, kStaleNs);
-  EXPECT_EQ(gate.check(pose(0.0), core::Vector6::Zero(), 0U, 0U), NavVerdict::kRejectedConfig);
+  EXPECT_EQ(gate.check(pose(0.0), core::Vector6::Zero(), 0U), NavVerdict::kRejectedConfig);
   EXPECT_EQ(gate.counters().config, 1U);
 }
 
@@ -174,7 +174,8 @@ TEST(NavPlausibility, FrozenAfterNIdenticalSamplesNotNMinusOne) {
   EXPECT_EQ(s.send(pose(1.0), core::Vector6::Zero()), NavVerdict::kFrozen) << "and every one after it";
   EXPECT_EQ(s.gate.counters().frozen, 2U);
   EXPECT_EQ(s.gate.worst().identical_run, kN + 1U);
-  // A frozen source stays rejected past the stale window (the detector runs on every sample, seeds or not).
+  // A frozen source stays rejected after a re-seed (the detector runs on every sample, seeds or not).
+  s.gate.reseed();
   for (int i = 0; i < 30; ++i) {
     EXPECT_EQ(s.send(pose(1.0), core::Vector6::Zero()), NavVerdict::kFrozen) << i;
   }
@@ -185,44 +186,41 @@ TEST(NavPlausibility, AResendOfOneTickIsNotFrozen) {
   NavGateConfig c{};
   c.frozen_samples = 3U;
   NavPlausibility gate(c, kPeriodNs, kStaleNs);
-  EXPECT_TRUE(passes(gate.check(pose(1.0), core::Vector6::Zero(), 7U, 7'000'000U)));
+  EXPECT_TRUE(passes(gate.check(pose(1.0), core::Vector6::Zero(), 7U)));
   for (int i = 0; i < 10; ++i) {  // the lock-step republish: the same tick, the same bytes
-    EXPECT_TRUE(passes(gate.check(pose(1.0), core::Vector6::Zero(), 7U, 7'000'000U))) << i;
+    EXPECT_TRUE(passes(gate.check(pose(1.0), core::Vector6::Zero(), 7U))) << i;
   }
   EXPECT_EQ(gate.counters().frozen, 0U);
 }
 
-TEST(NavPlausibility, ReseedsAfterTheStaleWindowNotBefore) {
+TEST(NavPlausibility, ARejectedResetStaysRejectedUntilReseeded) {
   NavGateConfig c{};
   c.max_position_step_m = 0.01;
   NavPlausibility gate(c, kPeriodNs, kStaleNs);
-  EXPECT_EQ(gate.check(pose(0.0), core::Vector6::Zero(), 0U, 0U), NavVerdict::kSeeded);
-  // A reset to 5 m that persists: rejected while the reference is within the stale window (20 ms) ...
+  EXPECT_EQ(gate.check(pose(0.0), core::Vector6::Zero(), 0U), NavVerdict::kSeeded);
+  // A reset to 5 m that persists: rejected sample after sample (the gate has no clock of its own) ...
   std::uint32_t k = 1U;
-  for (; k <= 20U; ++k) {
-    EXPECT_EQ(gate.check(jitter(pose(5.0), k), core::Vector6::Zero(), k, k * kPeriodNs),
-              NavVerdict::kPositionJump)
-        << k;
+  for (; k <= 40U; ++k) {
+    EXPECT_EQ(gate.check(jitter(pose(5.0), k), core::Vector6::Zero(), k), NavVerdict::kPositionJump) << k;
   }
-  // ... and the first sample after it seeds at the new position, which is then tracked.
-  EXPECT_EQ(gate.check(jitter(pose(5.0), k), core::Vector6::Zero(), k, k * kPeriodNs), NavVerdict::kSeeded);
+  // ... until navigation is stale and the node re-seeds it: the next sample is the new reference.
+  gate.reseed();
+  EXPECT_EQ(gate.check(jitter(pose(5.0), k), core::Vector6::Zero(), k), NavVerdict::kSeeded);
   ++k;
-  EXPECT_EQ(gate.check(jitter(pose(5.001), k), core::Vector6::Zero(), k, k * kPeriodNs),
-            NavVerdict::kAccepted);
+  EXPECT_EQ(gate.check(jitter(pose(5.001), k), core::Vector6::Zero(), k), NavVerdict::kAccepted);
   EXPECT_EQ(gate.counters().seeded, 2U);
-  EXPECT_EQ(gate.counters().position_jump, 20U);
+  EXPECT_EQ(gate.counters().position_jump, 40U);
 }
 
 TEST(NavPlausibility, ATickGapWidensTheBoundsOnlyUpToTheStaleWindow) {
   NavGateConfig c{};
   c.max_position_step_m = 0.01;
   NavPlausibility gate(c, kPeriodNs, kStaleNs);
-  EXPECT_EQ(gate.check(pose(0.0), core::Vector6::Zero(), 0U, 0U), NavVerdict::kSeeded);
+  EXPECT_EQ(gate.check(pose(0.0), core::Vector6::Zero(), 0U), NavVerdict::kSeeded);
   // Five samples lost: 4.5 cm after 5 ms is 9 mm per sample.
-  EXPECT_EQ(gate.check(pose(0.045), core::Vector6::Zero(), 5U, 5'000'000U), NavVerdict::kAccepted);
+  EXPECT_EQ(gate.check(pose(0.045), core::Vector6::Zero(), 5U), NavVerdict::kAccepted);
   // A tick that leaps by 10⁶ (a restarted sender) within 1 ms: n is clamped to 21, so 1 m is a jump.
-  EXPECT_EQ(gate.check(pose(1.045), core::Vector6::Zero(), 1'000'005U, 6'000'000U),
-            NavVerdict::kPositionJump);
+  EXPECT_EQ(gate.check(pose(1.045), core::Vector6::Zero(), 1'000'005U), NavVerdict::kPositionJump);
 }
 
 TEST(NavPlausibility, NaNIsRejected) {
