@@ -204,6 +204,48 @@ constexpr std::array<Param<E>, 5> kEnvelope{{
                              "largest accepted linear speed |(u, v, w)|"),
 }};
 
+using G = app::NavGateConfig;
+
+/// One optional [navigation] bound: absent means not checked (the member's default is +∞, which no file
+/// can write: every number read must be finite).
+template <auto M>
+constexpr Param<G> gateBound(std::string_view key, NumberCheck check, std::string_view unit,
+                             std::string_view doc) {
+  Param<G> p = number<M>(key, Presence::kOptional, check, unit, doc);
+  p.show = [](const G& /*defaults*/) { return std::string("absent: not checked"); };
+  return p;
+}
+
+/// [navigation] frozen_samples: absent (0) means not checked; 1 would reject every sample after the first.
+constexpr Param<G> frozenRule() {
+  Param<G> p = integer<&G::frozen_samples>("frozen_samples", Presence::kOptional, 2, 1'000'000, "-",
+                                           "reject the N-th consecutive bit-identical sample (eta and nu) "
+                                           "and every one after it");
+  p.show = [](const G& /*defaults*/) { return std::string("absent: not checked"); };
+  return p;
+}
+
+// Ranges: per sample, what NavState can carry at all (config/can/auv.dbc: positions ±100 km, angles ±π,
+// u, v, w ±50 m/s) — beyond them a bound checks nothing and is a typo.
+constexpr double kMaxGatePosition_m = 1.0e5;
+constexpr double kMaxGateVelocity_m_s = 50.0;
+
+constexpr std::array<Param<G>, 5> kNavigation{{
+    gateBound<&G::max_position_step_m>("max_position_step_m", NumberCheck::leftOpen(0.0, kMaxGatePosition_m),
+                                       "m", "largest accepted |(x, y, z) - previous accepted| per sample"),
+    gateBound<&G::max_attitude_step_rad>("max_attitude_step_rad",
+                                         NumberCheck::leftOpen(0.0, std::numbers::pi), "rad",
+                                         "largest accepted |roll, pitch or yaw step| per sample, each "
+                                         "wrapped to (-pi, pi]"),
+    gateBound<&G::max_velocity_step_m_s>("max_velocity_step_m_s",
+                                         NumberCheck::leftOpen(0.0, kMaxGateVelocity_m_s), "m/s",
+                                         "largest accepted |(u, v, w) - previous accepted| per sample"),
+    gateBound<&G::max_position_residual_m>(
+        "max_position_residual_m", NumberCheck::leftOpen(0.0, kMaxGatePosition_m), "m",
+        "largest accepted |position change - R(eta) (u, v, w) dt| per sample"),
+    frozenRule(),
+}};
+
 constexpr std::array<Param<F>, 2> kTelemetry{{
     integer<&F::telemetry_every>("every", Presence::kOptional, 1, 1'000'000, "-",
                                  "one CSV row per N answered samples (lock-step) or iterations"),
@@ -494,6 +536,7 @@ app::ControllerNodeConfig FirmwareConfig::nodeConfig(LoopTiming t) const {
   c.supervisor.stall_timeout_ns = toNs(lock ? lock_step_stall_timeout_s : stall_timeout_s);
   c.supervisor.boot_fresh_samples = boot_fresh_samples;
   c.supervisor.envelope = envelope;
+  c.nav_gate = nav_gate;
   c.status_every = status_every;
   c.period_ns = toNs(periodS());  // lock-step ESC supervision time = NavTick · period
   return c;
@@ -568,6 +611,10 @@ Loaded<FirmwareConfig> loadFirmware(const std::string& path) {
     }
     env->finish();
   }
+  if (std::optional<TomlReader> nav = root.table("navigation", Presence::kOptional)) {
+    readParams<G>(*nav, kNavigation, fw.nav_gate);
+    nav->finish();
+  }
   root.finish();
 
   const LoopPeriod* period = loop ? &*loop : nullptr;
@@ -628,6 +675,14 @@ void printFirmwareSchema(std::ostream& out) {
           "that tick) and refuses to arm (reason Envelope). An absent key is not checked; without "
           "the table the envelope is off.",
           kEnvelope, d.envelope);
+      printSection<G>(
+          out, "`[navigation]` (optional)",
+          "The navigation plausibility gate (app::NavPlausibility, docs/architecture.md §7): each "
+          "NavState sample is compared with the last accepted one; a rejected sample is counted, "
+          "reported as NavInvalid and not used, and navigation that stays implausible goes stale "
+          "(fault when armed). Bounds are per sample and scale with the samples between the two. "
+          "An absent key is not checked; without the table the gate is off.",
+          kNavigation, d.nav_gate);
     }
     if (s.name == "can") {
       printSection<D>(

@@ -55,6 +55,11 @@ struct FirmwareConfig {
   /// exactly as before the table existed). Outside: fault when armed, arming refused (kReasonEnvelope).
   app::VehicleEnvelope envelope{};
 
+  /// [navigation] (optional): the navigation plausibility gate (app::NavGateConfig, app/NavPlausibility.hpp).
+  /// An absent key leaves its rule unchecked, an absent table leaves the gate off (the node then behaves
+  /// exactly as before the table existed).
+  app::NavGateConfig nav_gate{};
+
   std::uint32_t telemetry_every = 20U;
   std::uint32_t status_every = 10U;
 
