@@ -230,6 +230,25 @@ constexpr std::array<Param<Scenario>, 2> kOperatorRows{{
         ">= (boot_fresh_samples + 1)/rate_hz, < duration_s"),
 }};
 
+constexpr std::array<config::EnumName<NavGlitchKind>, 3> kGlitchKinds{
+    {{"jump", NavGlitchKind::kJump},
+     {"freeze", NavGlitchKind::kFreeze},
+     {"velocity", NavGlitchKind::kVelocity}}};
+
+constexpr std::array<Param<NavGlitch>, 4> kNavGlitchRows{{
+    config::choice<&NavGlitch::kind, kGlitchKinds>("kind", Presence::kRequired,
+                                                   "what goes wrong in the NavState the simulator sends"),
+    config::withRangeNote(
+        config::number<&NavGlitch::start_s>("start_s", Presence::kRequired, NumberCheck::nonNegative(), "s",
+                                            "start of the glitch"),
+        ">= 0, < scenario.duration_s"),
+    config::number<&NavGlitch::duration_s>("duration_s", Presence::kRequired, NumberCheck::positive(), "s",
+                                           "how long it lasts"),
+    config::number<&NavGlitch::magnitude>("magnitude", Presence::kOptional, NumberCheck::anyFinite(),
+                                          "m (jump) or m/s (velocity)",
+                                          "added to x (jump) or to u (velocity); unused by freeze"),
+}};
+
 void readScenarioTable(TomlReader& s, Scenario& out) {
   config::readParams<Scenario>(s, kScenarioRows, out);
   if (out.transient_s >= out.duration_s && out.duration_s > 0.0) {
@@ -315,6 +334,15 @@ config::Loaded<Scenario> loadScenario(const std::string& path) {
       f->error("at_s", "must be shorter than scenario.duration_s");
     }
     f->finish();
+  }
+  for (TomlReader& g : root.tableArray("nav_glitch", Presence::kOptional, 0U, Scenario::kMaxNavGlitches)) {
+    NavGlitch glitch;
+    config::readParams<NavGlitch>(g, kNavGlitchRows, glitch);
+    if (sc.duration_s > 0.0 && glitch.start_s >= sc.duration_s) {
+      g.error("start_s", "must be shorter than scenario.duration_s");
+    }
+    g.finish();
+    sc.nav_glitches.push_back(glitch);
   }
   // [mismatch] is read now; its thrust_gain (one entry per plant thruster) once the thruster file is loaded.
   std::optional<TomlReader> mismatch = root.table("mismatch", Presence::kOptional);

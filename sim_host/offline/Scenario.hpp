@@ -13,7 +13,11 @@
 // produces no thrust and its ESC reports the fault in EscFeedback (sent at once and then every 10 ticks). The
 // control period is the firmware file's (docs/configuration.md §3). [mismatch] (optional, docs/campaign.md
 // §2): the plant's mass, inertia, added mass, damping, CG and per-thruster thrust gain differ from nominal;
-// thrust_gain has exactly one entry per plant thruster.
+// thrust_gain has exactly one entry per plant thruster. [[nav_glitch]] (optional, up to kMaxNavGlitches,
+// docs/simulator.md): from start_s for duration_s the NavState sample the simulator SENDS is wrong (the
+// plant is not touched): "jump" adds magnitude [m] to the north position x, "velocity" adds magnitude [m/s]
+// to the surge velocity u, "freeze" repeats the sample of the window's first tick bit for bit while
+// NavState.Tick advances (magnitude unused); start_s < duration_s.
 #pragma once
 
 #include <string>
@@ -32,6 +36,20 @@
 #include "sim_host/thruster/ThrusterModel.hpp"
 
 namespace auv::sim {
+
+/// A navigation glitch the simulator injects into the NavState it sends (see the file comment).
+enum class NavGlitchKind : std::uint8_t {
+  kJump,      //!< x + magnitude [m]: a position reset (DVL, GNSS)
+  kFreeze,    //!< the window's first sample, repeated bit for bit with a live tick
+  kVelocity,  //!< u + magnitude [m/s]: a velocity the position change does not confirm
+};
+
+struct NavGlitch {
+  NavGlitchKind kind = NavGlitchKind::kJump;
+  double start_s = 0.0;     //!< [s]
+  double duration_s = 0.0;  //!< [s] > 0
+  double magnitude = 0.0;   //!< [m] (jump) or [m/s] (velocity); unused by freeze
+};
 
 enum class ControllerKind : std::uint8_t {
   kNn,  //!< the paper's NN controller (firmware core, NN on)
@@ -78,6 +96,10 @@ struct Scenario {
   PlantMismatch mismatch{};
   /// [mismatch] thrust_gain: thruster i gives thrust_gain[i] times its curve's thrust (1 beyond the count).
   core::ThrusterVector thrust_gain = core::ThrusterVector::Ones();
+
+  /// [[nav_glitch]]: wrong navigation samples the simulator sends (none by default).
+  static constexpr std::size_t kMaxNavGlitches = 16U;
+  std::vector<NavGlitch> nav_glitches;
 
   bool operator_enabled = true;  //!< the simulator plays the operator console (EStopArm Disarm, then Arm)
   double arm_at_s = 0.05;        //!< time of the Arm frame [s]

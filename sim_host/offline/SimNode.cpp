@@ -47,6 +47,17 @@ SimNode::SimNode(const Scenario& scenario, const PlantModel& plant, hal::CanPort
     esc_fault_tick_ = static_cast<std::uint64_t>(std::llround(scenario.esc_fault_at_s / dt_s_));
     esc_fault_silent_ = scenario.esc_fault_silent;
   }
+  for (const NavGlitch& g : scenario.nav_glitches) {
+    if (glitch_count_ == glitches_.size()) {
+      break;  // the scenario loader refuses more entries than this
+    }
+    GlitchWindow& w = glitches_[glitch_count_++];
+    w.kind = g.kind;
+    w.start = static_cast<std::uint64_t>(std::llround(g.start_s / dt_s_));
+    w.end =
+        w.start + std::max<std::uint64_t>(1U, static_cast<std::uint64_t>(std::llround(g.duration_s / dt_s_)));
+    w.magnitude = g.magnitude;
+  }
   bank_.init(scenario.plant_thrusters.layout, scenario.thruster_dynamics, scenario.thruster_time_constant_s,
              scenario.command_timeout_s, scenario.thrust_gain);
   ocean_.init(scenario.current);
@@ -175,6 +186,9 @@ void SimNode::publish(std::uint64_t tick) {
   nav_msg_.eta = measurement_.eta;
   nav_msg_.nu = measurement_.nu;
   nav_msg_.tick = static_cast<std::uint32_t>(tick);
+  if (glitch_count_ > 0U && applyGlitches(tick)) {
+    ++stats_.nav_glitched;
+  }
   have_nav_ = false;
   hal::CanFrame frame{};
   // Never a clamped value: beyond the DBC range the frame carries the out-of-range marker (SimNode.hpp).
@@ -189,6 +203,35 @@ void SimNode::publish(std::uint64_t tick) {
   have_nav_ = true;
   ++stats_.nav_sent;
   static_cast<void>(hal::sendCounted(*port_, frame, stats_.tx));
+}
+
+bool SimNode::applyGlitches(std::uint64_t tick) {
+  bool altered = false;
+  for (std::size_t i = 0U; i < glitch_count_; ++i) {
+    GlitchWindow& w = glitches_[i];
+    if (tick < w.start || tick >= w.end) {
+      continue;
+    }
+    altered = true;
+    switch (w.kind) {
+      case NavGlitchKind::kJump:
+        nav_msg_.eta(0) += w.magnitude;
+        break;
+      case NavGlitchKind::kVelocity:
+        nav_msg_.nu(0) += w.magnitude;
+        break;
+      case NavGlitchKind::kFreeze:
+        if (!w.have_frozen) {
+          w.have_frozen = true;  // the window's first sample is sent as it is, then again and again
+          w.frozen_eta = nav_msg_.eta;
+          w.frozen_nu = nav_msg_.nu;
+        }
+        nav_msg_.eta = w.frozen_eta;
+        nav_msg_.nu = w.frozen_nu;
+        break;
+    }
+  }
+  return altered;
 }
 
 bool SimNode::republish() {

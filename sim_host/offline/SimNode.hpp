@@ -24,6 +24,12 @@
 // the controller adds (DroneCanOutput's pacing frame) is only the answer marker: the RawCommand received
 // before it, if any, is applied when it arrives, its own command values are ignored. In real time the
 // newest RawCommand is applied.
+//
+// Navigation glitches (the scenario's [[nav_glitch]] entries, Scenario.hpp): publish() alters the sample it
+// SENDS — after the sensor noise, before the encoder — while the plant, lastMeasurement() and the plant CSV
+// stay true: "jump" adds its magnitude to x, "velocity" to u, "freeze" sends the window's first sample again
+// with the tick running. Entries may overlap; they apply in file order. Counted in
+// SimNodeStats::nav_glitched.
 #pragma once
 
 #include <array>
@@ -60,6 +66,7 @@ struct SimNodeStats {
   /// Ticks whose NavState carried the out-of-range marker because a value of the sample lay beyond the
   /// DBC range (see publish(): the controller rejects the frame instead of flying on a clamped value).
   std::uint64_t nav_out_of_range = 0U;
+  std::uint64_t nav_glitched = 0U;       //!< ticks whose NavState a [[nav_glitch]] entry altered
   std::uint64_t esc_feedback_sent = 0U;  //!< EscFeedback frames handed to the port
   std::uint64_t status_frames = 0U;    //!< ControllerStatus frames seen (not decoded: the plant ignores them)
   hal::TxCounters tx{};                //!< sends that were dropped (queue full) or refused (port down)
@@ -194,6 +201,21 @@ class SimNode {
   [[nodiscard]] bool escFaulted(std::uint64_t tick) const {
     return esc_fault_index_ >= 0 && tick >= esc_fault_tick_;
   }
+
+  /// One [[nav_glitch]] entry in ticks: it alters the samples of ticks [start, end).
+  struct GlitchWindow {
+    NavGlitchKind kind = NavGlitchKind::kJump;
+    std::uint64_t start = 0U;
+    std::uint64_t end = 0U;
+    double magnitude = 0.0;
+    bool have_frozen = false;  //!< freeze: frozen_eta/nu hold the window's first sample
+    core::Vector6 frozen_eta = core::Vector6::Zero();
+    core::Vector6 frozen_nu = core::Vector6::Zero();
+  };
+  std::array<GlitchWindow, Scenario::kMaxNavGlitches> glitches_{};
+  std::size_t glitch_count_ = 0U;
+  /// Alter nav_msg_ by the glitch windows that contain `tick`; true if one did. O(kMaxNavGlitches).
+  bool applyGlitches(std::uint64_t tick);
 
   bool have_nav_ = false;            //!< nav_msg_ holds a published sample (for republish)
   protocol::NavStateMsg nav_msg_{};  //!< the last NavState published
