@@ -33,6 +33,7 @@ std::string formatSummary(const RunSummaryInput& in) {
     << "nav_counter_jump=" << nav.counter_jump << "\n"
     << "nav_out_of_range=" << nav.out_of_range << "\n"
     << "nav_stale=" << nav.stale << "\n"
+    << "nav_implausible=" << n.navGate().counters().rejected() << "\n"
     << "rx_unknown_id=" << n.rxUnknownIds() << "\n"
     << "rx_drain_limit=" << n.stats().rx_drain_limit << "\n"
     << "op_accepted=" << op.accepted << "\n"
