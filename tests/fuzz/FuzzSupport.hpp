@@ -94,8 +94,8 @@ class ByteReader {
   auto feed = [](std::uint8_t reg, std::uint8_t byte) {
     reg = static_cast<std::uint8_t>(reg ^ byte);
     for (int bit = 0; bit < 8; ++bit) {
-      reg = (reg & 0x80U) != 0U ? static_cast<std::uint8_t>((reg << 1U) ^ 0x1DU)
-                                : static_cast<std::uint8_t>(reg << 1U);
+      const unsigned shifted = static_cast<unsigned>(reg) << 1U;
+      reg = static_cast<std::uint8_t>((reg & 0x80U) != 0U ? shifted ^ 0x1DU : shifted);
     }
     return reg;
   };

@@ -170,7 +170,7 @@ void frames(const fs::path& dir) {
   {  // the encode actions (1) of every codec and a DroneCAN transfer action (3), small values
     Bytes b;
     for (std::uint8_t codec = 0; codec < 5; ++codec) {
-      b.push_back(static_cast<std::uint8_t>(0x01U | (codec << 2U)));
+      b.push_back(static_cast<std::uint8_t>(0x01U | (static_cast<unsigned>(codec) << 2U)));
       for (int i = 0; i < 40; ++i) {
         b.push_back(static_cast<std::uint8_t>(i * 7 + codec));
       }
@@ -214,7 +214,7 @@ struct NodeSeq {
     b.push_back(0x00U);  // x × 1e3
   }
   void op(p::OperatorCommand c) {
-    b.push_back(static_cast<std::uint8_t>(0x03U | (static_cast<std::uint8_t>(c) << 4U)));
+    b.push_back(static_cast<std::uint8_t>(0x03U | (static_cast<unsigned>(c) << 4U)));
     b.push_back(0x02U);  // no twist
   }
   void esc(std::uint8_t mask) {
