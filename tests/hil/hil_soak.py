@@ -479,7 +479,8 @@ def check_counters(ctx, t, ticks, fw_sum, sim_sum, info, scan):
     tx = info.get("tx_packets_end", -1) - info.get("tx_packets_start", 0)
     t.expect(tx == on_bus, f"the interface sent exactly the five IDs' frames (tx_packets {tx} = {on_bus} counted "
                            f"by the kernel peer): no other frame on the bus")
-    zero_fw = ["nav_bad_length", "nav_bad_crc", "nav_counter_jump", "nav_out_of_range", "nav_stale", "rx_unknown_id",
+    zero_fw = ["nav_bad_length", "nav_bad_crc", "nav_counter_jump", "nav_out_of_range", "nav_implausible", "nav_stale",
+               "rx_unknown_id",
                "rx_drain_limit", "op_rejected", "esc_rejected", "esc_fault_changes", "esc_faulted_mask",
                "tx_would_block", "tx_errors", "link_down_events", "reconnects", "rx_overflows", "tx_dropped",
                "bus_off", "error_frames", "faults", "estops", "arm_refusals", "stalls", "envelope_ticks",
@@ -537,7 +538,9 @@ def check_files(ctx, t, ticks, fw_sum, sim_sum):
              f"({sim_sum.get('plant_rows')}); got {len(p_ticks)} whole of {len(p_rows)}, first {p_ticks[:2]}, "
              f"last {p_ticks[-2:]}")
     t.note(f"telemetry: {len(rows)} rows ({len(raw) / 1e6:.1f} MB), plant CSV: {len(p_rows)} rows")
-    return header, rows, p_header, p_rows
+    # The checks after this one see whole rows only (a cut one is a failure above).
+    return (header, [r for r in rows if len(r) == len(header)], p_header,
+            [r for r in p_rows if len(r) == len(p_header)])
 
 
 def soak_windows(plan):
