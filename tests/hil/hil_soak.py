@@ -480,8 +480,7 @@ def check_counters(ctx, t, ticks, fw_sum, sim_sum, info, scan):
     t.expect(tx == on_bus, f"the interface sent exactly the five IDs' frames (tx_packets {tx} = {on_bus} counted "
                            f"by the kernel peer): no other frame on the bus")
     zero_fw = ["nav_bad_length", "nav_bad_crc", "nav_counter_jump", "nav_out_of_range", "nav_implausible", "nav_stale",
-               "rx_unknown_id",
-               "rx_drain_limit", "op_rejected", "esc_rejected", "esc_fault_changes", "esc_faulted_mask",
+               "rx_unknown_id", "rx_drain_limit", "op_rejected", "esc_rejected", "esc_fault_changes", "esc_faulted_mask",
                "tx_would_block", "tx_errors", "link_down_events", "reconnects", "rx_overflows", "tx_dropped",
                "bus_off", "error_frames", "faults", "estops", "arm_refusals", "stalls", "envelope_ticks",
                "fault_reasons", "telemetry_dropped", "overruns"]
