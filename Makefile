@@ -111,7 +111,7 @@ test-aarch64 test-armhf test-m7: test-%: build-%
 # takes about 20 min on this 2-core machine (the slowest of the four), and the cross suites in full (the five
 # long closed-loop runs under qemu-user, several minutes each; make test covers their scenarios bit for bit
 # through CrossIdentity).
-check-all: test lint-tidy build-armhf lint-analyzer lint-tests mutate test-asan test-tsan
+check-all: test lint-tidy build-armhf lint-analyzer lint-tests mutate test-asan test-tsan hil-soak
 	ctest --preset armhf -j $(JOBS)
 	ctest --preset aarch64-all -j $(JOBS)
 	ctest --preset armhf-all -j $(JOBS)
@@ -203,6 +203,21 @@ soak: configure
 	cmake --build --preset $(PRESET) -j $(JOBS) --target auv_offline
 	cmake -DOFFLINE=$(BUILD_DIR)/sim_host/offline/auv_offline -DPYTHON=/usr/bin/python3 -DSOURCE=$(CURDIR) \
 	  -DWORK=build/soak -DDURATION_S=$(SOAK_DURATION_S) -DWINDOW_S=$(SOAK_WINDOW_S) -P tests/soak/soak.cmake
+
+# make hil-soak — the HIL soak (tests/hil/hil_soak.py, tests/hil/README.md): auv_fw and auv_sim in lock-step
+# over vcan (inside User-Mode Linux where the kernel has no CAN) on the soak's scenario for HIL_SOAK_DURATION_S
+# simulated (10 min: 600 000 round trips), candump and a kernel-counting peer on the bus; checks every counter
+# per CAN ID, the telemetry file (no row lost), the weights and memory (tests/soak/check_soak.py) and the
+# telemetry and plant CSV == auv_offline byte for byte. In make check-all, not make test (CI's hour): 1036 s
+# wall on this 2-core machine at load 6-8 (about 1.6 ms per round trip in UML). Work files (a 156 MB candump
+# log among them) in build/hil-soak. The same run is CTest's hil.soak with -DAUV_HIL_SOAK=ON.
+HIL_SOAK_DURATION_S ?= 600
+.PHONY: hil-soak
+hil-soak: configure
+	cmake --build --preset $(PRESET) -j $(JOBS) --target auv_fw auv_sim auv_offline
+	/usr/bin/python3 tests/hil/hil_soak.py --duration-s $(HIL_SOAK_DURATION_S) \
+	  --fw $(CURDIR)/$(BUILD_DIR)/firmware/runtime/auv_fw --sim $(CURDIR)/$(BUILD_DIR)/sim_host/can/auv_sim \
+	  --offline $(CURDIR)/$(BUILD_DIR)/sim_host/offline/auv_offline --source $(CURDIR) --work $(CURDIR)/build/hil-soak
 
 # The Debian packages (docs/packaging.md): amd64 from the release preset, arm64 from the aarch64 preset
 # (cross build), both left in build/deb/. deb-check runs tests/package/check_deb.py on both.
