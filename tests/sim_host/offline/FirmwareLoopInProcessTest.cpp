@@ -9,6 +9,17 @@
 // The supervisor's timeouts are widened to 0.2 s here: this test is about the data path and the tracking of
 // the free-running mode on a shared, possibly loaded machine, not about deadline misses (the jitter
 // benchmark and the HIL tests measure those).
+// Under ThreadSanitizer (the tsan preset, make test-tsan) every memory access is instrumented and both loops
+// run 5–15× slower: the 1 kHz loop overruns most periods on a loaded machine (877 overruns in 3200 periods
+// measured), so the real-time bounds below (iterations and law steps per period, commands applied, tracking
+// against the offline run) are not checked there; they are timing checks, not race checks. The two threads,
+// the shared bus and every functional assertion (completed run, armed, no fault, no bad frame, the loop
+// stepped and the simulator applied its commands, the CSVs line up, the vehicle moved) still run, and the
+// figures are printed. Every other build checks the bounds. The simulator's one Arm frame comes at 0.5 s
+// there instead of the scenario's 0.05 s: the slowed firmware thread can still be in boot (it needs
+// boot_fresh_samples ticks that each got a new sample, after a thread start TSan slows too) at 0.05 s, an Arm
+// in boot is refused and never repeated, and the run stays disarmed (once in 18 runs on the loaded machine:
+// 0 law steps).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -31,9 +42,22 @@
 #include "sim_host/offline/SimNode.hpp"
 #include "tests/sim_host/offline/CsvTestSupport.hpp"
 
+#if defined(__SANITIZE_THREAD__)
+#define AUV_TEST_TSAN 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define AUV_TEST_TSAN 1
+#endif
+#endif
+#ifndef AUV_TEST_TSAN
+#define AUV_TEST_TSAN 0
+#endif
+
 namespace auv::sim {
 namespace {
 
+constexpr bool kRealtimeBoundsChecked = AUV_TEST_TSAN == 0;  //!< see the file comment
+constexpr double kTsanArmAtS = 0.5;                     //!< [s] the Arm under ThreadSanitizer (file comment)
 constexpr double kRunS = 4.0;                           //!< [s] simulated = wall-clock time of the run
 constexpr std::uint64_t kWideTimeoutNs = 200'000'000U;  //!< [ns] see the file comment
 
@@ -99,6 +123,9 @@ TEST(FirmwareLoopInProcess, FreeRunningLoopArmsStepsEveryPeriodAndTracksLikeTheO
   Scenario sc = testing::loadOrDie(std::string(AUV_CONFIG_DIR) + "/scenarios/npsauv_paper.toml");
   sc.duration_s = kRunS;
   sc.transient_s = 0.0;
+  if (!kRealtimeBoundsChecked) {
+    sc.arm_at_s = kTsanArmAtS;
+  }
   const std::string rt_csv = testing::tempPath("fwloop_inproc_plant.csv");
   const std::string off_csv = testing::tempPath("fwloop_inproc_off_plant.csv");
 
@@ -111,9 +138,14 @@ TEST(FirmwareLoopInProcess, FreeRunningLoopArmsStepsEveryPeriodAndTracksLikeTheO
   // The loop iterated about once per period for the whole run and stepped the law on (nearly) every
   // period after the operator's Arm; the simulator applied those commands.
   const auto armed_ticks = static_cast<double>(ticks - sc.armTick());
-  EXPECT_GT(static_cast<double>(o.loop.iterations), 0.8 * static_cast<double>(ticks));
-  EXPECT_GT(static_cast<double>(o.steps), 0.8 * armed_ticks);
-  EXPECT_GT(static_cast<double>(o.sim.node.commands_applied), 0.8 * armed_ticks);
+  EXPECT_GT(o.loop.iterations, 0U);
+  EXPECT_GT(o.steps, 0U);
+  EXPECT_GT(o.sim.node.commands_applied, 0U);
+  if (kRealtimeBoundsChecked) {
+    EXPECT_GT(static_cast<double>(o.loop.iterations), 0.8 * static_cast<double>(ticks));
+    EXPECT_GT(static_cast<double>(o.steps), 0.8 * armed_ticks);
+    EXPECT_GT(static_cast<double>(o.sim.node.commands_applied), 0.8 * armed_ticks);
+  }
   EXPECT_EQ(o.sim.cmd.bad_crc + o.sim.cmd.bad_length + o.sim.cmd.out_of_range, 0U);
 
   ASSERT_TRUE(runOffline(sc, ControllerKind::kNn, OfflineOutputs{"", "", off_csv}).ok);
@@ -141,12 +173,15 @@ TEST(FirmwareLoopInProcess, FreeRunningLoopArmsStepsEveryPeriodAndTracksLikeTheO
             << " m, worst |Δangle| " << worst_rad << " rad; loop iterations " << o.loop.iterations
             << ", overruns " << o.loop.overruns << ", worst wake-up latency "
             << static_cast<double>(o.loop.worst_wake_latency_ns) * 1e-6 << " ms, law steps " << o.steps
-            << "\n";
+            << " of " << armed_ticks << " armed periods, commands applied " << o.sim.node.commands_applied
+            << (kRealtimeBoundsChecked ? "\n" : " (ThreadSanitizer: real-time bounds not checked)\n");
   // Measured on the 2-core development VM under a load average of 8: 0.035–0.060 m of 0.85 m travel with
   // 130–240 overruns in 3800 iterations (each overrun holds the previous command one period longer). A loop
   // that does not step or applies stale commands misses by about the whole travel.
-  EXPECT_LT(worst_m, 0.15 * travel_m) << "the free-running run does not track like the offline run";
-  EXPECT_LT(worst_rad, 0.02);
+  if (kRealtimeBoundsChecked) {
+    EXPECT_LT(worst_m, 0.15 * travel_m) << "the free-running run does not track like the offline run";
+    EXPECT_LT(worst_rad, 0.02);
+  }
   std::filesystem::remove(rt_csv);
   std::filesystem::remove(off_csv);
 }
