@@ -12,10 +12,12 @@ Host checks:
   2. counters: every sample answered exactly once (auv_fw answers = auv_sim ticks = auv_sim's applied +
      standby commands); per CAN ID, what one side sent = what the other accepted (+ rejected) = what the
      kernel delivered to the peer = what candump logged: NavState (auv_sim nav_sent = auv_fw nav_accepted),
-     EStopArm (operator_frames = op_accepted), EscFeedback (esc_feedback_sent = esc_accepted),
-     ControllerStatus (auv_fw status_sent = auv_sim status_frames), ThrusterCmd (on the bus = auv_sim's
-     cmd_accepted; auv_fw's summary has no sent count for it); the interface's tx_packets = the sum over the
-     five IDs (no other frame); every reject, drop, overflow, would-block, link event and fault counter 0;
+     EStopArm (operator_frames = op_accepted), EscFeedback (esc_feedback_sent = esc_accepted); auv_fw's own
+     frames, which it sends before and after auv_sim runs: ControllerStatus status_sent = on the bus, auv_sim's
+     status_frames within what it could hear (listened()), ThrusterCmd on the bus (auv_fw's summary has no
+     sent count for it) = auv_sim's cmd_accepted up to the answer to the last tick + auv_fw's Standby on exit;
+     the interface's tx_packets = the sum over the five IDs (no other frame); every reject, drop, overflow,
+     would-block, link, stale and fault counter 0;
   3. the bus (candump): every frame a DBC frame with its length, format, CRC and reserved bits (the DBC ranges
      on every frame of a telemetry tick and every low-rate frame), each sender's alive counters +1 mod 16
      without a gap, NavState ticks 0..N-1 each sent 1 + (its resends) times, exactly one Engaged ThrusterCmd
@@ -24,17 +26,19 @@ Host checks:
      (hil_lockstep.py's checks on those ticks);
   4. the telemetry file: one complete row per TELEMETRY_EVERY answered samples, tick column 0, 20, 40, ...
      without a gap or a repeat up to the last tick, rows = the summary's telemetry_rows, telemetry_dropped = 0,
-     every value finite; the plant CSV: one row per csv_period_s, rows = plant_rows;
-  5. the soak rules: a per-window table of the HIL run (weights, tracking error against the navigation solution
-     and against the true state, non-finite values, auv_fw's resident memory, rejects, fault rows) checked by
-     tests/soak/check_soak.py, the offline soak's own checker;
+     every value finite; the plant CSV: one row per TELEMETRY_EVERY ticks, rows = plant_rows;
+  5. the soak rules: the weights bounded (second half of the run against the first) and auv_fw's memory flat;
+     with two windows after the transient, a per-window table of the HIL run (weights, tracking error against
+     the navigation solution and against the true state, non-finite values, auv_fw's resident memory, rejects,
+     fault rows) checked by tests/soak/check_soak.py, the offline soak's own checker (GROWTH_TOLERANCE);
   6. the offline identity: telemetry == <offline>/nn_fw.csv and plant CSV == <offline>/nn_plant.csv byte for byte.
 
 The kernel-counting peer: one CAN_RAW socket per ID of the schedule, filter (ID, 0x800007FF) — a mask no
 other program here uses, so its receivers are told apart in /proc/net/can/rcvlist_fil — that is never read
 (minimum SO_RCVBUF). The kernel counts each delivery to it ("matches") before the full queue refuses the
 frame, so it counts every frame on the bus per ID at almost no cost, independent of both programs and of
-candump. --peer kernel runs it alone (no candump: 1.3 million frames logged cost CPU time in User-Mode Linux).
+candump. --peer kernel runs it alone, without candump's 1.3 million logged frames (their cost was within the
+noise of the machine's load here: tests/hil/README.md).
 
 Options of this script (on top of hilrun.py's): --duration-s (default 600), --window-s (check_soak.py's
 window, default 270 s, after the scenario's 60 s transient: two windows in 10 minutes; a run with fewer than
