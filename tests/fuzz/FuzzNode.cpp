@@ -431,6 +431,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   h->iterate(h->cfg.period_ns);
+  // AUV_FUZZ_NODE_STATS=1: one line per input with what it reached (how deep a corpus goes; docs/fuzzing.md).
+  static const bool stats = std::getenv("AUV_FUZZ_NODE_STATS") != nullptr;
+  if (stats) {
+    const auto& c = h->node->supervisor().counters();
+    std::fprintf(stderr,
+                 "fuzz_node: %d iterations, %u arms, %u refusals, %u faults, %u estops, %llu law steps\n",
+                 iterations + 1, c.arms, c.arm_refusals, c.faults, c.estops,
+                 static_cast<unsigned long long>(h->node->stats().steps));
+  }
   h.reset();
   return 0;
 }

@@ -43,12 +43,14 @@ void write(const fs::path& dir, const std::string& name, const Bytes& b) {
   std::printf("%s/%s: %zu bytes\n", dir.string().c_str(), name.c_str(), b.size());
 }
 
-/// The paper's square wave, roughly: the vehicle at time t [s] (values for NavState).
+/// The paper's square wave, roughly: the vehicle at time t [s] (values for NavState), 5 m deep, inside the
+/// vehicle envelope of config/firmware/npsauv_vehicle.toml (depth ≤ 10 m, |φ|, |θ| ≤ 0.35 rad, speed ≤ 3
+/// m/s).
 p::NavStateMsg navAt(std::uint32_t tick) {
   const double t = tick * 1e-3;
   p::NavStateMsg m;
   m.tick = tick;
-  m.eta << 2.0 * std::sin(0.1 * t), 1.5 * std::sin(0.07 * t), 10.0 + 0.5 * std::sin(0.05 * t),
+  m.eta << 2.0 * std::sin(0.1 * t), 1.5 * std::sin(0.07 * t), 5.0 + 0.5 * std::sin(0.05 * t),
       0.05 * std::sin(0.2 * t), -0.03 * std::cos(0.2 * t), 3.1 * std::sin(0.01 * t);
   m.nu << 0.2 * std::cos(0.1 * t), 0.1 * std::cos(0.07 * t), 0.02, 0.01, -0.01, 0.03;
   return m;

@@ -22,7 +22,11 @@ failed=0
 for t in "$@"; do
   exe="$build/tests/fuzz/$t"
   [ -x "$exe" ] || { echo "run_fuzz: $exe not built"; exit 2; }
+  # Longest input: fuzz_frames 512 B (about 20 frames: more executions, each as deep), fuzz_node 4 KB
+  # (boot, arming and flight take about 40 iterations with a 50-byte sample each), fuzz_config 16 KB (the
+  # largest shipped file is about 10 KB).
   case $t in
+    fuzz_frames) max_len=512 ;;
     fuzz_config) max_len=16384 ;;
     *) max_len=4096 ;;
   esac
