@@ -95,7 +95,7 @@ TEST(NavGateConfig, ShippedVehicleImagesStateEveryRule) {
     EXPECT_TRUE(g.valid()) << f;
     EXPECT_LT(g.max_position_step_m, 0.1) << f;
     EXPECT_LT(g.max_attitude_step_rad, 0.1) << f;
-    EXPECT_LT(g.max_velocity_step_m_s, 0.1) << f;
+    EXPECT_LE(g.max_velocity_step_m_s, 0.1) << f;
     EXPECT_LT(g.max_position_residual_m, 0.1) << f;
     EXPECT_GE(g.frozen_samples, 2U) << f;
     EXPECT_LE(g.frozen_samples, 1000U) << f;

@@ -163,7 +163,7 @@ GlitchRun runGlitch(const NavGlitch* glitch) {
     const bool glitched = loop.sim.stats().nav_glitched > glitched_before;
     if (glitched && tel.stepped) {
       // The law's measurement is the held sample or the glitched one: the glitched one would be off the
-      // true plant by the glitch (1 m in x, 0.5 m/s in u), a held one by a few millimetres.
+      // true plant by the glitch (1 m in x, 1.5 m/s in u), a held one by a few millimetres.
       const bool jump_flown = std::fabs(tel.measurement.eta(0) - loop.sim.eta()(0)) > 0.5;
       const bool velocity_flown = std::fabs(tel.measurement.nu(0) - loop.sim.nu()(0)) > 0.25;
       r.flown_on_glitch += (jump_flown || velocity_flown) ? 1U : 0U;
@@ -211,7 +211,9 @@ TEST(NavGateClosedLoop, AShortPositionJumpIsRejectedCountedAndTrackingGoesOn) {
 }
 
 TEST(NavGateClosedLoop, AShortVelocityGlitchIsRejectedCountedAndTrackingGoesOn) {
-  const NavGlitch g{NavGlitchKind::kVelocity, kGlitchAt_s, 0.010, 0.5};  // u + 0.5 m/s for 10 samples
+  // u + 1.5 m/s for 10 samples: beyond 10 × the shipped 0.1 m/s per sample
+  // (config/firmware/bluerov2_heavy.toml).
+  const NavGlitch g{NavGlitchKind::kVelocity, kGlitchAt_s, 0.010, 1.5};
   const GlitchRun r = runGlitch(&g);
   EXPECT_EQ(r.glitched_ticks, 10U);
   EXPECT_EQ(r.gate.velocity_jump, 10U);
@@ -287,7 +289,9 @@ TEST(NavGateClosedLoop, APersistentJumpFaultsAsStaleWithinNavTimeout) {
 }
 
 TEST(NavGateClosedLoop, APersistentVelocityGlitchFaultsAsStaleWithinNavTimeout) {
-  expectPersistentGlitchFaultsStale(NavGlitch{NavGlitchKind::kVelocity, 5.0, 5.0, 1.0}, "velocity");
+  // 3 m/s: beyond the 21 × 0.1 m/s the bound reaches within the 20 ms window (a smaller persistent velocity
+  // error is taken over, config/firmware/bluerov2_heavy.toml).
+  expectPersistentGlitchFaultsStale(NavGlitch{NavGlitchKind::kVelocity, 5.0, 5.0, 3.0}, "velocity");
 }
 
 TEST(NavGateClosedLoop, APersistentFreezeFaultsAsStaleWithinNavTimeout) {
