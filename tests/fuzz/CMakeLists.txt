@@ -13,6 +13,12 @@
 set(AUV_FUZZ_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 get_filename_component(AUV_FUZZ_CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../config ABSOLUTE)  # the shipped config/
 
+# The replay's main, compiled once for the three replay programs.
+if(NOT AUV_FUZZ)
+  add_library(auv_fuzz_replay_main OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/ReplayMain.cpp)
+  target_link_libraries(auv_fuzz_replay_main PRIVATE auv_warnings)
+endif()
+
 # auv_add_fuzz_target(<name> SOURCE <file> LIBS <libs...>)
 function(auv_add_fuzz_target name)
   cmake_parse_arguments(ARG "" "SOURCE" "LIBS" ${ARGN})
@@ -22,7 +28,7 @@ function(auv_add_fuzz_target name)
     target_link_options(${exe} PRIVATE -fsanitize=fuzzer)
   else()
     set(exe ${name}_replay)
-    add_executable(${exe} ${ARG_SOURCE} ${CMAKE_CURRENT_SOURCE_DIR}/ReplayMain.cpp)
+    add_executable(${exe} ${ARG_SOURCE} $<TARGET_OBJECTS:auv_fuzz_replay_main>)
   endif()
   target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${exe} PRIVATE ${ARG_LIBS} auv_warnings)
