@@ -86,6 +86,16 @@ if(TARGET auv_fw)
   set_tests_properties(ConfigSchema.CommittedDocIsWhatAuvFwPrints PROPERTIES LABELS unit)
 endif()
 auv_add_gtests(DIR ${CMAKE_CURRENT_SOURCE_DIR}/protocol LIBS auv_protocol auv_hal)
+# GCC 12 with -fsanitize=address (the asan preset) reports -Wmaybe-uninitialized inside libstdc++'s <regex>
+# (std::function's move in regex_automaton.h, which tests/protocol/DbcParser.hpp's std::regex instantiates): a
+# false positive in the library, not in the tests. A pragma in the test file does not reach it (the library's
+# lines come first, from the precompiled header), so the three programs that parse the DBC leave that warning
+# out in a sanitizer build; every other warning stays an error.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_FLAGS MATCHES "-fsanitize=address")
+  foreach(dbc_user IN ITEMS BusLoadTest DbcConformanceTest RxChannelTest)
+    target_compile_options(${dbc_user} PRIVATE -Wno-maybe-uninitialized)
+  endforeach()
+endif()
 auv_add_gtests(DIR ${CMAKE_CURRENT_SOURCE_DIR}/protocol/dronecan LIBS auv_protocol auv_hal)
 auv_add_gtests(DIR ${CMAKE_CURRENT_SOURCE_DIR}/app LIBS auv_app auv_hal_inproc auv_config)
 auv_add_gtests(DIR ${CMAKE_CURRENT_SOURCE_DIR}/firmware/runtime LIBS auv_fw_runtime)
