@@ -88,9 +88,9 @@ endif()
 auv_add_gtests(DIR ${CMAKE_CURRENT_SOURCE_DIR}/protocol LIBS auv_protocol auv_hal)
 # GCC 12 with -fsanitize=address (the asan preset) reports -Wmaybe-uninitialized inside libstdc++'s <regex>
 # (std::function's move in regex_automaton.h, which tests/protocol/DbcParser.hpp's std::regex instantiates): a
-# false positive in the library, not in the tests. A pragma in the test file does not reach it (the library's
-# lines come first, from the precompiled header), so the three programs that parse the DBC leave that warning
-# out in a sanitizer build; every other warning stays an error.
+# false positive in the library, not in the tests. DbcConformanceTest.cpp's pragma covers that file only
+# (BusLoadTest did not build at -O1), so the three programs that parse the DBC leave that one warning out in
+# an ASan build; every other warning stays an error.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_FLAGS MATCHES "-fsanitize=address")
   foreach(dbc_user IN ITEMS BusLoadTest DbcConformanceTest RxChannelTest)
     target_compile_options(${dbc_user} PRIVATE -Wno-maybe-uninitialized)
