@@ -400,7 +400,9 @@ std::uint64_t yawRunAtPi(double yaw_amplitude_rad, const char* what) {
 
 TEST(NavGateClosedLoop, YawThroughPlusMinusPiGivesNoRejects) {
   // A hold at ψ = π: the law holds the measured yaw at π, and its noise (σ 8.7e-5 rad per sample) sends
-  // +3.14159… and −3.14159… in turn (the wire wraps yaw to (−π, π]).
+  // +3.14159… and −3.14159… in turn (the wire wraps yaw to (−π, π]). (When the first sample reads −π + ε,
+  // the reference filter, which starts at the measured pose, is not wrap-aware and turns the vehicle once
+  // round to +π first, at up to 1.3e-3 rad per sample: a turn through ±π as well.)
   EXPECT_GT(yawRunAtPi(0.0, "yaw hold at pi"), 100U) << "the hold must actually cross ±π";
   // Turning: the square reference steps yaw by ±15° about π, so the vehicle turns through ±π.
   EXPECT_GE(yawRunAtPi(0.2617993877991494, "yaw steps about pi"), 2U) << "the turns must cross ±π";
