@@ -208,8 +208,8 @@ soak: configure
 # over vcan (inside User-Mode Linux where the kernel has no CAN) on the soak's scenario for HIL_SOAK_DURATION_S
 # simulated (10 min: 600 000 round trips), candump and a kernel-counting peer on the bus; checks every counter
 # per CAN ID, the telemetry file (no row lost), the weights and memory (tests/soak/check_soak.py) and the
-# telemetry and plant CSV == auv_offline byte for byte. In make check-all, not make test (CI's hour): 1036 s
-# wall on this 2-core machine at load 6-8 (about 1.6 ms per round trip in UML). Work files (a 156 MB candump
+# telemetry and plant CSV == auv_offline byte for byte. In make check-all, not make test (CI's hour): 1036-1305 s
+# wall on this 2-core machine at load 6-8 (1.6-2.1 ms per round trip in UML). Work files (a 157 MB candump
 # log among them) in build/hil-soak. The same run is CTest's hil.soak with -DAUV_HIL_SOAK=ON.
 HIL_SOAK_DURATION_S ?= 600
 .PHONY: hil-soak
