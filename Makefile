@@ -8,7 +8,8 @@
 #                 hal/ and sim_host/ (lint-tidy, in make check-all: CI's hour)
 #   make check-all — make test, plus lint-tidy, the armhf build and suite under qemu-arm, the cross suites in
 #                 full, the clang static analyzer over firmware/, hal/, sim_host/ (lint-analyzer), clang-tidy
-#                 over tests/ (lint-tests), the mutation audit and the sanitizer builds
+#                 over tests/ (lint-tests), the mutation audit, the sanitizer builds, the 10-minute HIL soak
+#                 (hil-soak) and the libFuzzer targets (fuzz, FUZZ_SECONDS each)
 #   make demo   — the paper's experiment offline and over CAN (auv_sim + auv_fw on vcan), metrics table, plots
 #   make bench  — Google Benchmark programs, the control step's tail (auv_core_tail) and the loop-jitter benchmark
 #                 interleaved with cyclictest (not part of make test; docs/benchmarks.md)
@@ -111,7 +112,7 @@ test-aarch64 test-armhf test-m7: test-%: build-%
 # takes about 20 min on this 2-core machine (the slowest of the four), and the cross suites in full (the five
 # long closed-loop runs under qemu-user, several minutes each; make test covers their scenarios bit for bit
 # through CrossIdentity).
-check-all: test lint-tidy build-armhf lint-analyzer lint-tests mutate test-asan test-tsan hil-soak
+check-all: test lint-tidy build-armhf lint-analyzer lint-tests mutate test-asan test-tsan hil-soak fuzz
 	ctest --preset armhf -j $(JOBS)
 	ctest --preset aarch64-all -j $(JOBS)
 	ctest --preset armhf-all -j $(JOBS)
