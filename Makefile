@@ -1,8 +1,9 @@
 # The README's two commands. Both install what is missing from Debian's packages (idempotent, a no-op
 # when all is there), configure, build and run. Everything else is plain CMake presets.
 #   make test   — the whole CTest suite on the host (unit, closed loop, HIL over vcan), the aarch64 suite under
-#                 qemu-user, the Cortex-M7 image under qemu-system-arm, and the Debian package checks (CI runs
-#                 this; docs/vehicle-computer.md)
+#                 qemu-user, the Cortex-M7 image under qemu-system-arm, each libFuzzer target for 10 s
+#                 (test-fuzz, docs/fuzzing.md), and the Debian package checks (CI runs this;
+#                 docs/vehicle-computer.md)
 #   make lint   — clang-format 14 over every tracked C/C++ file (lint-format, the first step of make test) and
 #                 clang-tidy 14 (.clang-tidy but its static analyzer, every warning an error) over firmware/,
 #                 hal/ and sim_host/ (lint-tidy, in make check-all: CI's hour)
@@ -96,7 +97,7 @@ lint-tests: configure
 	$(call tidy,tests)
 
 # test-host builds the aarch64 preset first: hil.aarch64 (AUV_HIL_AARCH64=ON) runs that build's auv_fw.
-test: lint-format test-host test-aarch64 test-m7 deb-check
+test: lint-format test-host test-aarch64 test-m7 test-fuzz deb-check
 
 test-host: build build-aarch64
 	ctest --preset $(PRESET) -j $(JOBS)
@@ -127,25 +128,43 @@ MUTATE_ARGS ?=
 mutate: deps
 	/usr/bin/python3 tests/mutate/run_mutants.py --build-dir build/mutate --jobs $(JOBS) $(MUTATE_ARGS)
 
-# The sanitizer builds (make check-all only: CI's hour is full). Measured on this 2-core machine while it was
-# shared (load 7-9, -j 1): ASan/UBSan, the libraries plus the nine no-heap/DBC/real-time test programs (74 of
-# the tree's 355 build steps) took 13 min of CPU, 29 min wall, so the whole tree is about an hour of CPU; their
-# 25 tests run in 11 s (3 skipped, see below); the full unit + closed-loop run is not measured yet. TSan, the
-# six programs below: 10 min of CPU (23 min wall) to build, 21 tests in 20 s, no race reported.
-# FirmwareLoopInProcess's real-time bounds (iterations, tracking) failed under TSan on the loaded machine (877
-# overruns in 3200 periods), a timing miss of the slowed loop, not a race.
-# test-asan: the asan preset (AddressSanitizer + UndefinedBehaviorSanitizer, any finding fatal), every test
-# labelled unit or closedloop. test-tsan: the tsan preset, only the programs with threads: the SPSC ring, the
-# telemetry writer, the real-time setup's thread start, the simulator loops and the real firmware loop against
-# the simulator on the shared in-process bus. A GTEST_SKIP (e.g. the VmLck check under ASan,
-# tests/hal/linux/RealtimeSetupTest.cpp) shows as "Skipped" in ctest's summary, not as a pass.
+# The sanitizer builds (make check-all only: CI's hour is full). Both presets compile at -O1 -g1 instead of
+# RelWithDebInfo's -O2 -g: line tables are all a sanitizer report needs, and a test program takes about half
+# the CPU (ThrusterEffectivenessTest.cpp under ASan: 76 s -> 38 s, its object 33 MB -> 7 MB). The tests'
+# precompiled header (tests/CMakeLists.txt) is used in both. Measured on this 2-core machine while it was
+# shared (load 6-9, nice 5, -j 2):
+#   test-asan: the asan preset (AddressSanitizer + UndefinedBehaviorSanitizer, any finding fatal), every test
+#     labelled unit or closedloop but the two below. The whole tree (386 build steps) took 2110 s of CPU (was
+#     about an hour at -O2 -g), 67 min wall; the 739 tests ASAN_RUN_FIGURES
+#   test-tsan: the tsan preset, only the programs with threads: the SPSC ring, the telemetry writer, the
+#     real-time setup's thread start, the simulator loops and the real firmware loop against the simulator on
+#     the shared in-process bus. Their 102 build steps took 311 s of CPU (was 10 min), 9.6 min wall; 21 tests
+#     in 18 s, 20 passed, 1 skipped, no race reported. On an idle 2-core machine that is about 3-4 min.
+# Skipped or left out (each says why; a GTEST_SKIP shows as "Skipped" in ctest's summary, not as a pass):
+#   - RealtimeSetup.LockMemoryLocksOrExplains (ASan, TSan; skipped): VmLck is 0 kB after a successful
+#     mlockall (the shadow memory); the VmLck check runs in every build without a sanitizer
+#     (tests/hal/linux/RealtimeSetupTest.cpp).
+#   - ControlAllocatorNoHeap.HooksCountAllocations, .AllocateAndReconfigureDoNotAllocate (ASan; skipped): the
+#     sanitizer owns malloc, so the malloc hooks cannot count; NoHeapTest still counts every operator new
+#     (tests/core/allocation/ControlAllocatorNoHeapTest.cpp, tests/support/CountingAllocator.hpp).
+#   - hil.alloc_count.control (ASan; left out, ASAN_EXCLUDE): the allocation counter is an LD_PRELOAD malloc
+#     shim, and ASan refuses to start behind it ("ASan runtime does not come first in initial library
+#     list"); two owners of malloc cannot both count. It runs in make test (release).
+#   - Soak.OneHourOfTheVehicleScenarioHoldsEveryRule (ASan; left out, ASAN_EXCLUDE): one simulated hour does
+#     not finish within its 900 s limit at ASan's speed (timed out); the same loop code runs under ASan in
+#     the closed-loop tests, CrossIdentity's runs of every shipped scenario (333 s and 349 s, digests equal)
+#     and the campaign CLI test. It runs in make test (release).
+#   - FirmwareLoopInProcess (TSan; timing only): its real-time bounds (iterations and steps per period,
+#     tracking) are not checked at TSan's speed and the Arm comes at 0.5 s; the threads, the bus and every
+#     functional check run (tests/sim_host/offline/FirmwareLoopInProcessTest.cpp). Under ASan it runs whole.
 TSAN_TARGETS := SpscRingTest TelemetryWriterTest RealtimeSetupTest SimLoopLockStepTest SimLoopRealtimeTest \
   FirmwareLoopInProcessTest
 TSAN_TESTS := ^(SpscRing|SpscRingStress|TelemetryWriter|RealtimeSetup|SimLoopLockStepTest|SimLoopRealtimeTest|FirmwareLoopInProcess)\.
+ASAN_EXCLUDE := ^(hil\.alloc_count\.control|Soak\.OneHourOfTheVehicleScenarioHoldsEveryRule)$$
 test-asan: deps
 	cmake --preset asan >/dev/null
 	cmake --build --preset asan -j $(JOBS)
-	ctest --preset asan -L 'unit|closedloop' -j $(JOBS)
+	ctest --preset asan -L 'unit|closedloop' -E '$(ASAN_EXCLUDE)' -j $(JOBS)
 
 test-tsan: deps
 	cmake --preset tsan >/dev/null
@@ -161,15 +180,17 @@ bench: build
 # make fuzz — coverage-guided fuzzing with libFuzzer (docs/fuzzing.md): configures and builds the fuzz preset
 # (clang-14, ASan + UBSan, tests/fuzz only) and runs fuzz_frames, fuzz_config and fuzz_node one after the other
 # for FUZZ_SECONDS each under nice (tests/fuzz/run_fuzz.sh), printing executions, coverage (cov/ft) and
-# crashes per target; findings go to build/fuzz/findings/<target>/ and any finding fails the run. Not in make
-# test or make check-all (docs/fuzzing.md §5 has the build and run times); `make test` replays the committed
-# corpus with GCC instead (Fuzz.*.ReplayCorpus, label unit). FUZZ_PACKAGES: clang-14 and its libFuzzer and
+# crashes per target; findings go to build/fuzz/findings/<target>/ and any finding fails the run. In make
+# check-all with FUZZ_SECONDS (120). make test replays the committed corpus with GCC (Fuzz.*.ReplayCorpus,
+# label unit) and runs each target for FUZZ_CI_SECONDS (10) through test-fuzz: the clang build of the preset
+# is about 3 min on an idle 2-core machine (docs/fuzzing.md §5). FUZZ_PACKAGES: clang-14 and its libFuzzer and
 # sanitizer runtimes (libclang_rt.fuzzer-x86_64.a is in libclang-rt-14-dev, only recommended by clang-14),
 # llvm-14 for the symbolizer of the reports.
 FUZZ_PACKAGES := clang-14 libclang-rt-14-dev llvm-14
 FUZZ_SECONDS ?= 120
+FUZZ_CI_SECONDS ?= 10
 FUZZ_TARGETS ?= fuzz_frames fuzz_config fuzz_node
-.PHONY: deps-fuzz fuzz
+.PHONY: deps-fuzz fuzz test-fuzz
 deps-fuzz: deps
 	$(call install-missing,$(FUZZ_PACKAGES))
 
@@ -177,6 +198,11 @@ fuzz: deps-fuzz
 	cmake --preset fuzz >/dev/null
 	nice -n 10 cmake --build --preset fuzz -j $(JOBS)
 	FUZZ_SECONDS=$(FUZZ_SECONDS) tests/fuzz/run_fuzz.sh build/fuzz $(FUZZ_TARGETS)
+
+test-fuzz: deps-fuzz
+	cmake --preset fuzz >/dev/null
+	cmake --build --preset fuzz -j $(JOBS)
+	FUZZ_SECONDS=$(FUZZ_CI_SECONDS) tests/fuzz/run_fuzz.sh build/fuzz $(FUZZ_TARGETS)
 
 # make campaign — Monte-Carlo robustness campaign (docs/campaign.md §7): CAMPAIGN_DRAWS draws of
 # CAMPAIGN_SCENARIO shortened to CAMPAIGN_DURATION_S (60 s transient + 90 s measured on the vehicle scenario;
