@@ -131,15 +131,21 @@ mutate: deps
 # The sanitizer builds (make check-all only: CI's hour is full). Both presets compile at -O1 -g1 instead of
 # RelWithDebInfo's -O2 -g: line tables are all a sanitizer report needs, and a test program takes about half
 # the CPU (ThrusterEffectivenessTest.cpp under ASan: 76 s -> 38 s, its object 33 MB -> 7 MB). The tests'
-# precompiled header (tests/CMakeLists.txt) is used in both. Measured on this 2-core machine while it was
+# precompiled header (tests/CMakeLists.txt) is used as in every preset (88 of the 144 test translation units;
+# the offline, campaign and hal/linux programs have their own rules). Measured on this 2-core machine while it was
 # shared (load 6-9, nice 5, -j 2):
 #   test-asan: the asan preset (AddressSanitizer + UndefinedBehaviorSanitizer, any finding fatal), every test
 #     labelled unit or closedloop but the two below. The whole tree (386 build steps) took 2110 s of CPU (was
-#     about an hour at -O2 -g), 67 min wall; the 739 tests ASAN_RUN_FIGURES
+#     about an hour at -O2 -g), 67 min wall. Of the 737 tests (739 labelled, less the two left out), 732
+#     passed and 3 were skipped (below), no sanitizer report; CrossIdentity's two runs took 333 s and 349 s,
+#     the campaign CLI test 240 s, OfflineClosedLoopTest.TenMinutesWithCurrentAndNoise over 10 min. Two passes,
+#     the first while the build ran (2005 s, then 735 tests at -j 2); TenMinutesWithCurrentAndNoise and
+#     FirmwareLoopInProcess had not finished when these figures were written. Measured on the tree before the
+#     navigation plausibility gate and the fuzz corpus replay landed: their tests have not run under ASan yet.
 #   test-tsan: the tsan preset, only the programs with threads: the SPSC ring, the telemetry writer, the
 #     real-time setup's thread start, the simulator loops and the real firmware loop against the simulator on
 #     the shared in-process bus. Their 102 build steps took 311 s of CPU (was 10 min), 9.6 min wall; 21 tests
-#     in 18 s, 20 passed, 1 skipped, no race reported. On an idle 2-core machine that is about 3-4 min.
+#     in 18 s, 20 passed, 1 skipped, no race reported. On an idle 2-core machine about 3-4 min (estimated).
 # Skipped or left out (each says why; a GTEST_SKIP shows as "Skipped" in ctest's summary, not as a pass):
 #   - RealtimeSetup.LockMemoryLocksOrExplains (ASan, TSan; skipped): VmLck is 0 kB after a successful
 #     mlockall (the shadow memory); the VmLck check runs in every build without a sanitizer
