@@ -136,12 +136,12 @@ mutate: deps
 # shared (load 6-9, nice 5, -j 2):
 #   test-asan: the asan preset (AddressSanitizer + UndefinedBehaviorSanitizer, any finding fatal), every test
 #     labelled unit or closedloop but the two below. The whole tree (386 build steps) took 2110 s of CPU (was
-#     about an hour at -O2 -g), 67 min wall. Of the 737 tests (739 labelled, less the two left out), 732
-#     passed and 3 were skipped (below), no sanitizer report; CrossIdentity's two runs took 333 s and 349 s,
-#     the campaign CLI test 240 s, OfflineClosedLoopTest.TenMinutesWithCurrentAndNoise over 10 min. Two passes,
-#     the first while the build ran (2005 s, then 735 tests at -j 2); TenMinutesWithCurrentAndNoise and
-#     FirmwareLoopInProcess had not finished when these figures were written. Measured on the tree before the
-#     navigation plausibility gate and the fuzz corpus replay landed: their tests have not run under ASan yet.
+#     about an hour at -O2 -g), 67 min wall. Of the 737 tests (739 labelled, less the two left out), 734
+#     passed and 3 were skipped (below), no sanitizer report. The long ones: TenMinutesWithCurrentAndNoise
+#     659 s, CrossIdentity's two runs 333 s and 349 s (digests equal), the campaign CLI test 240 s. 734 of
+#     them (and hil.alloc_count.control) ran at -j 2 in 735 s wall, 1072 s of CPU; the other three ran while
+#     the build did. Measured on the tree before the navigation plausibility gate and the fuzz corpus replay
+#     landed: their tests have not run under ASan yet.
 #   test-tsan: the tsan preset, only the programs with threads: the SPSC ring, the telemetry writer, the
 #     real-time setup's thread start, the simulator loops and the real firmware loop against the simulator on
 #     the shared in-process bus. Their 102 build steps took 311 s of CPU (was 10 min), 9.6 min wall; 21 tests
