@@ -2,8 +2,8 @@
 # when all is there), configure, build and run. Everything else is plain CMake presets.
 #   make test   — the whole CTest suite on the host (unit, closed loop, HIL over vcan), the aarch64 suite under
 #                 qemu-user, the Cortex-M7 image under qemu-system-arm, each libFuzzer target for 10 s
-#                 (test-fuzz, docs/fuzzing.md), and the Debian package checks (CI runs this;
-#                 docs/vehicle-computer.md)
+#                 (test-fuzz, docs/fuzzing.md), the threaded programs under TSan (test-tsan), and the Debian
+#                 package checks (CI runs this; docs/vehicle-computer.md)
 #   make lint   — clang-format 14 over every tracked C/C++ file (lint-format, the first step of make test) and
 #                 clang-tidy 14 (.clang-tidy but its static analyzer, every warning an error) over firmware/,
 #                 hal/ and sim_host/ (lint-tidy, in make check-all: CI's hour)
@@ -97,7 +97,7 @@ lint-tests: configure
 	$(call tidy,tests)
 
 # test-host builds the aarch64 preset first: hil.aarch64 (AUV_HIL_AARCH64=ON) runs that build's auv_fw.
-test: lint-format test-host test-aarch64 test-m7 test-fuzz deb-check
+test: lint-format test-host test-aarch64 test-m7 test-fuzz test-tsan deb-check
 
 test-host: build build-aarch64
 	ctest --preset $(PRESET) -j $(JOBS)
@@ -128,9 +128,11 @@ MUTATE_ARGS ?=
 mutate: deps
 	/usr/bin/python3 tests/mutate/run_mutants.py --build-dir build/mutate --jobs $(JOBS) $(MUTATE_ARGS)
 
-# The sanitizer builds (make check-all only: CI's hour is full). Both presets compile at -O1 -g1 instead of
-# RelWithDebInfo's -O2 -g: line tables are all a sanitizer report needs, and a test program takes about half
-# the CPU (ThrusterEffectivenessTest.cpp under ASan: 76 s -> 38 s, its object 33 MB -> 7 MB). The tests'
+# The sanitizer builds. test-tsan is in make test (its build is about 3-4 min on an idle 2-core machine);
+# test-asan only in make check-all: its build of the whole tree alone is over CI's spare time. Both
+# presets compile at -O1 -g1 instead of RelWithDebInfo's -O2 -g: line tables are all a sanitizer report
+# needs, and a test program takes about half the CPU (ThrusterEffectivenessTest.cpp under ASan: 76 s -> 38 s,
+# its object 33 MB -> 7 MB). The tests'
 # precompiled header (tests/CMakeLists.txt) is used as in every preset (88 of the 144 test translation units;
 # the offline, campaign and hal/linux programs have their own rules). Measured on this 2-core machine while it was
 # shared (load 6-9, nice 5, -j 2):
