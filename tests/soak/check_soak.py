@@ -20,8 +20,15 @@ def main() -> int:
     ap.add_argument("--weight-tolerance", type=float, default=1.01,
                     help="last window's max ‖Ẑ‖_F ≤ this × the first's (1.01: 1 %% of round-off and noise)")
     ap.add_argument("--growth-tolerance", type=float, default=1.25,
-                    help="last window's RMS ≤ this × the first's, per DOF (the current and the navigation drift "
-                         "are random processes: one window's RMS varies by some 10 %% from the next)")
+                    help="error against the navigation solution (what the controller acts on): last window's "
+                         "RMS ≤ this × the first's, per DOF (the current is a random process: one window's RMS "
+                         "varies by some 10 %% from the next)")
+    ap.add_argument("--true-growth-tolerance", type=float, default=1.5,
+                    help="error against the true state: last window's RMS ≤ this × the first's, per DOF. Looser, "
+                         "because it holds the navigation error the controller cannot see: the vehicle "
+                         "scenario's position drift (σ 2 cm, τ 60 s) has about 30 independent samples per hour: "
+                         "an hour's mean square of it has a relative standard deviation of √(2τ/T) = 18 %%, the "
+                         "ratio of two hours' RMS about 13 %%; 1.5 is nearly 4 of them (docs/simulator.md §8)")
     ap.add_argument("--memory-tolerance-kib", type=int, default=1024,
                     help="resident memory at the end ≤ after the first window + this [KiB]")
     a = ap.parse_args()
@@ -48,13 +55,14 @@ def main() -> int:
         failures.append(f"weights grew: last window's max ‖Ẑ‖_F {z1:.4f} > {a.weight_tolerance} × {z0:.4f}")
 
     for kind in ("rms_", "rms_nav_"):
+        tol = a.true_growth_tolerance if kind == "rms_" else a.growth_tolerance
         ratios = []
         for d in DOF:
             e0, e1 = num(first, kind + d), num(last, kind + d)
             ratio = e1 / e0 if e0 > 0 else (0.0 if e1 == 0 else float("inf"))
             ratios.append(ratio)
-            if not ratio <= a.growth_tolerance:
-                failures.append(f"{kind}{d} grew: last window {e1:.4e} > {a.growth_tolerance} × first {e0:.4e}")
+            if not ratio <= tol:
+                failures.append(f"{kind}{d} grew: last window {e1:.4e} > {tol} × first {e0:.4e}")
         label = "true state" if kind == "rms_" else "navigation"
         print(f"error, last/first window, vs {label}: " + ", ".join(f"{d} {r:.3f}" for d, r in zip(DOF, ratios)))
 

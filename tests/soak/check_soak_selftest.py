@@ -44,7 +44,9 @@ def main():
     cases = {
         "good": (table(), 0),
         "weights grow 5 %": (table(z_norm_max=13.2), 1),
-        "error grows 50 % in y": (table(rms_y=0.015), 1),
+        "true-state error grows 40 % in y (navigation drift)": (table(rms_y=0.014), 0),
+        "true-state error grows 60 % in y": (table(rms_y=0.016), 1),
+        "nav error grows 30 % in x": (table(rms_nav_x=0.0065), 1),
         "nav error grows in psi": (table(rms_nav_psi=0.01), 1),
         "a non-finite tick": (table(nonfinite=1), 1),
         "memory grows 2 MiB": (table(rss_kib=5500 + 2048), 1),
