@@ -67,6 +67,20 @@ inline std::string replaceOnce(std::string text, const std::string& from, const 
   return text;
 }
 
+/// config/firmware/npsauv_paper.toml with its relative includes made absolute (so the copy loads from the
+/// temporary directory) and `extra` appended, written to tempDir()/name: how a test adds one optional table.
+inline std::string paperFirmwareWith(const std::string& name, const std::string& extra) {
+  std::string text = readText(configPath("firmware/npsauv_paper.toml"));
+  for (const char* sub : {"controller", "vehicles", "trajectories"}) {
+    const std::string from = std::string("\"../") + sub + "/";
+    const std::string to = "\"" + std::string(AUV_CONFIG_DIR) + "/" + sub + "/";
+    for (std::size_t p = text.find(from); p != std::string::npos; p = text.find(from)) {
+      text.replace(p, from.size(), to);
+    }
+  }
+  return writeTemp(name, text + "\n" + extra);
+}
+
 inline std::string describe(const std::vector<ConfigError>& errors) {
   std::string s;
   for (const ConfigError& e : errors) {

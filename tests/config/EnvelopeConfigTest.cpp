@@ -13,20 +13,10 @@ namespace auv::config {
 namespace {
 using test::configPath;
 using test::describe;
-using test::readText;
-using test::writeTemp;
 
-/// npsauv_paper.toml with absolute paths (loadable from the temp directory) and `extra` appended.
+/// npsauv_paper.toml plus `extra` (ConfigTestSupport.hpp).
 std::string paperWith(const std::string& extra) {
-  std::string text = readText(configPath("firmware/npsauv_paper.toml"));
-  for (const char* sub : {"controller", "vehicles", "trajectories"}) {
-    const std::string from = std::string("\"../") + sub + "/";
-    const std::string to = "\"" + std::string(AUV_CONFIG_DIR) + "/" + sub + "/";
-    for (std::size_t p = text.find(from); p != std::string::npos; p = text.find(from)) {
-      text.replace(p, from.size(), to);
-    }
-  }
-  return writeTemp("envelope.toml", text + "\n" + extra);
+  return test::paperFirmwareWith("envelope.toml", extra);
 }
 
 TEST(EnvelopeConfig, AbsentTableLeavesTheEnvelopeOff) {
