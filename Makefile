@@ -145,7 +145,7 @@ mutate: deps
 #     the build did. Measured on the tree before the navigation plausibility gate and the fuzz corpus replay
 #     landed; their tests (NavPlausibility, NavGateConfig, NavGateClosedLoop, Fuzz.*, FuzzFindings: 31) and
 #     the node, supervisor, config and closed-loop safety tests they touch (44) then passed under ASan too,
-#     no report (12 min of CPU for those 27 programs at nice 19 beside a CI run).
+#     no report (27 programs built at nice 19 beside a CI run; their build time was not measured).
 #   test-tsan: the tsan preset, only the programs with threads: the SPSC ring, the telemetry writer, the
 #     real-time setup's thread start, the simulator loops and the real firmware loop against the simulator on
 #     the shared in-process bus. Their 102 build steps took 311 s of CPU (was 10 min), 9.6 min wall; 21 tests
