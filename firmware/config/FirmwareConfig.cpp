@@ -174,13 +174,18 @@ constexpr std::array<Param<F>, 5> kSafety{{
 
 using E = app::VehicleEnvelope;
 
-/// One optional [envelope] bound: absent means not checked (the member's default is ±∞, which no file can
-/// write: every number read must be finite).
+/// The schema's default column of an optional safety key whose absence switches its rule off.
+template <typename S>
+std::string absentNotChecked(const S& /*defaults*/) {
+  return "absent: not checked";
+}
+
+/// One optional bound of [envelope] or [navigation]: absent means not checked (the member's default is ±∞,
+/// which no file can write: every number read must be finite).
 template <auto M>
-constexpr Param<E> bound(std::string_view key, NumberCheck check, std::string_view unit,
-                         std::string_view doc) {
-  Param<E> p = number<M>(key, Presence::kOptional, check, unit, doc);
-  p.show = [](const E& /*defaults*/) { return std::string("absent: not checked"); };
+constexpr auto bound(std::string_view key, NumberCheck check, std::string_view unit, std::string_view doc) {
+  auto p = number<M>(key, Presence::kOptional, check, unit, doc);
+  p.show = [](const auto& defaults) { return absentNotChecked(defaults); };
   return p;
 }
 
@@ -206,22 +211,12 @@ constexpr std::array<Param<E>, 5> kEnvelope{{
 
 using G = app::NavGateConfig;
 
-/// One optional [navigation] bound: absent means not checked (the member's default is +∞, which no file
-/// can write: every number read must be finite).
-template <auto M>
-constexpr Param<G> gateBound(std::string_view key, NumberCheck check, std::string_view unit,
-                             std::string_view doc) {
-  Param<G> p = number<M>(key, Presence::kOptional, check, unit, doc);
-  p.show = [](const G& /*defaults*/) { return std::string("absent: not checked"); };
-  return p;
-}
-
 /// [navigation] frozen_samples: absent (0) means not checked; 1 would reject every sample after the first.
 constexpr Param<G> frozenRule() {
   Param<G> p = integer<&G::frozen_samples>("frozen_samples", Presence::kOptional, 2, 1'000'000, "-",
                                            "reject the N-th consecutive bit-identical sample (eta and nu) "
                                            "and every one after it");
-  p.show = [](const G& /*defaults*/) { return std::string("absent: not checked"); };
+  p.show = &absentNotChecked<G>;
   return p;
 }
 
@@ -231,18 +226,18 @@ constexpr double kMaxGatePosition_m = 1.0e5;
 constexpr double kMaxGateVelocity_m_s = 50.0;
 
 constexpr std::array<Param<G>, 5> kNavigation{{
-    gateBound<&G::max_position_step_m>("max_position_step_m", NumberCheck::leftOpen(0.0, kMaxGatePosition_m),
-                                       "m", "largest accepted |(x, y, z) - previous accepted| per sample"),
-    gateBound<&G::max_attitude_step_rad>("max_attitude_step_rad",
-                                         NumberCheck::leftOpen(0.0, std::numbers::pi), "rad",
-                                         "largest accepted |roll, pitch or yaw step| per sample, each "
-                                         "wrapped to (-pi, pi]"),
-    gateBound<&G::max_velocity_step_m_s>("max_velocity_step_m_s",
-                                         NumberCheck::leftOpen(0.0, kMaxGateVelocity_m_s), "m/s",
-                                         "largest accepted |(u, v, w) - previous accepted| per sample"),
-    gateBound<&G::max_position_residual_m>(
-        "max_position_residual_m", NumberCheck::leftOpen(0.0, kMaxGatePosition_m), "m",
-        "largest accepted |position change - R(eta) (u, v, w) dt| per sample"),
+    bound<&G::max_position_step_m>("max_position_step_m", NumberCheck::leftOpen(0.0, kMaxGatePosition_m), "m",
+                                   "largest accepted |(x, y, z) - previous accepted| per sample"),
+    bound<&G::max_attitude_step_rad>("max_attitude_step_rad", NumberCheck::leftOpen(0.0, std::numbers::pi),
+                                     "rad",
+                                     "largest accepted |roll, pitch or yaw step| per sample, each "
+                                     "wrapped to (-pi, pi]"),
+    bound<&G::max_velocity_step_m_s>("max_velocity_step_m_s",
+                                     NumberCheck::leftOpen(0.0, kMaxGateVelocity_m_s), "m/s",
+                                     "largest accepted |(u, v, w) - previous accepted| per sample"),
+    bound<&G::max_position_residual_m>("max_position_residual_m",
+                                       NumberCheck::leftOpen(0.0, kMaxGatePosition_m), "m",
+                                       "largest accepted |position change - R(eta) (u, v, w) dt| per sample"),
     frozenRule(),
 }};
 
