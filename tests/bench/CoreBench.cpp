@@ -21,7 +21,8 @@ namespace {
 // Floating-point operations of one NN-mode NnController::step (firmware/core/nn/NnController.cpp), counted
 // from the dimensions: n̄ = kNnInputsBar = 31 inputs incl. bias, N_h = kNnHidden = 60, N̄_h = 61 incl. bias,
 // m = kDof = 6. A dot product of length n is n multiplies + (n − 1) adds = 2n − 1; a multiply-add is 2.
-// exp (60), sin/cos (6), remainder (2) and sqrt (3) are not counted, so GFLOP/s is a lower bound of the work.
+// The logistic's exp is the core's own arithmetic (firmware/core/nn/PortableExp.hpp) and is counted; sin/cos
+// (6), remainder (2) and sqrt (4) are not, so GFLOP/s is a lower bound of the work.
 constexpr std::int64_t dotFlops(std::int64_t n) {
   return 2 * n - 1;
 }
@@ -29,28 +30,37 @@ constexpr std::int64_t kXb = kNnInputsBar;  // n̄ = 31
 constexpr std::int64_t kH = kNnHidden;      // N_h = 60
 constexpr std::int64_t kHb = kNnHiddenBar;  // N̄_h = 61
 constexpr std::int64_t kM = kDof;           // m = 6
+// One logistic σ = 1/(1 + exp(−z)): negate 1; n = round(x/ln 2) 3; r = x − n·ln 2 (two parts) 4; the
+// degree-13 Horner polynomial 26; ·2ⁿ 1; 1 + e and the division 2.
+constexpr std::int64_t kLogisticFlops = 1 + 3 + 4 + 26 + 1 + 2;  // 37
 constexpr std::int64_t kNnForwardFlops = 30  // J(η): the 3×3 rotation (~22) and the Euler-rate transform (~8)
                                          + kM * dotFlops(kM)  // η̇ = J(η)ν, 6×6 product: 66
                                          + 4 * kM  // e = ηd − η, ė = η̇d − η̇, r = ė + Λ⊙e: 24
-                                         + (kXb - 1)           // x ⊙ input_scale: 30
-                                         + kH * dotFlops(kXb)  // z = V̂ᵀx̄: 60·61 = 3 660
-                                         + 3 * kH  // σ = 1/(1 + e^(−z)): negate, add, divide: 180
-                                         + kM * dotFlops(kHb)  // f̂ = Ŵᵀσ̄: 6·121 = 726
+                                         + (kXb - 1)            // x ⊙ input_scale: 30
+                                         + kH * dotFlops(kXb)   // z = V̂ᵀx̄: 60·61 = 3 660
+                                         + kH * kLogisticFlops  // σ(z): 2 220
+                                         + kM * dotFlops(kHb)   // f̂ = Ŵᵀσ̄: 6·121 = 726
                                          + 3       // Kz(‖Ẑ‖_F + Z_B) from the cached squared norms
                                          + 5 * kM  // τ_η = s ⊙ (f̂ + Kv⊙r + k·r): 30
                                          + kM * dotFlops(kM)  // τ = Jᵀτ_η: 66
-                                         + kM;        // nn_output = s ⊙ f̂: 6      → forward 4 821
+                                         + kM;        // nn_output = s ⊙ f̂: 6      → forward 6 861
 constexpr std::int64_t kNnUpdateFlops = dotFlops(kM)  // ‖r‖: 11
                                         + 8  // dt·f, dt·g, the two e-modification factors 1 − dt·κ·f·‖r‖
-                                        + kH * dotFlops(kM)  // Ŵ(rows 1..60)·r: 660
+                                        + kHb * dotFlops(kM)  // Ŵr, all 61 rows: 671
                                         + 7 * kH  // σ′ = σ(1−σ), a = dt·f(σ − σ′z), b = dt·g·σ′⊙(Ŵr): 420
-                                        + 3 * kHb * kM        // Ŵ⁺ = keep·Ŵ + a rᵀ: 1 098
-                                        + 3 * kXb * kH        // V̂⁺ = keep·V̂ + x̄ bᵀ: 5 580
-                                        + dotFlops(kHb * kM)  // ‖Ŵ⁺‖_F²: 731
-                                        + dotFlops(kXb * kH)  // ‖V̂⁺‖_F²: 3 719
-                                        + 1;  // ‖Ŵ⁺‖² + ‖V̂⁺‖²           → update 12 228
-constexpr std::int64_t kNnStepFlops = kNnForwardFlops + kNnUpdateFlops;  // 17 049
-static_assert(kNnStepFlops == 17'049, "recount the flops when the NN dimensions change");
+                                        // The updated norms from the identities (no pass over the weights):
+                                        + 2              // k·‖Ŵ‖, k·‖V̂‖
+                                        + (3 * kHb - 1)  // Σ(aᵢ‖r‖)²: 182
+                                        + dotFlops(kHb)  // aᵀ(Ŵr): 121
+                                        + dotFlops(kH)   // bᵀz: 119
+                                        + dotFlops(kXb)  // ‖x̄‖²: 61
+                                        + dotFlops(kH)   // ‖b‖²: 119
+                                        + 11             // the two sums of three terms
+                                        + 1  // ‖Ŵ⁺‖² + ‖V̂⁺‖² (the finiteness guard)
+                                        + 3 * kHb * kM  // Ŵ⁺ = keep·Ŵ + a rᵀ: 1 098
+                                        + 3 * kXb * kH;  // V̂⁺ = keep·V̂ + x̄ bᵀ: 5 580  → update 8 404
+constexpr std::int64_t kNnStepFlops = kNnForwardFlops + kNnUpdateFlops;  // 15 265
+static_assert(kNnStepFlops == 15'265, "recount the flops when the NN dimensions or the step change");
 
 /// Google Benchmark prints this as FLOPS=…/s (a rate over the CPU time of the loop).
 benchmark::Counter flopRate(const benchmark::State& state, std::int64_t flops_per_iteration) {

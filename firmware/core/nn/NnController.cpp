@@ -1,17 +1,25 @@
 // NnController.cpp — see NnController.hpp for the equations, guards and cost.
 #include "core/nn/NnController.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/Kinematics.hpp"
+#include "core/nn/PortableExp.hpp"
 #include "core/nn/SplitMix64.hpp"
 
 namespace auv::core {
 namespace {
 
-/// Logistic sigmoid. Finite for every finite z: exp(−z) → +inf gives 1/inf = 0, never NaN.
-[[nodiscard]] Scalar logistic(Scalar z) {
-  return 1.0 / (1.0 + std::exp(-z));
+/// aᵀb summed in index order (a fixed order: the same bits on every target).
+template <typename A, typename B>
+[[nodiscard]] Scalar dotInOrder(const A& a, const B& b) {
+  Scalar sum = a[0] * b[0];
+  for (Eigen::Index i = 1; i < a.size(); ++i) {
+    sum += a[i] * b[i];
+  }
+  return sum;
 }
 
 [[nodiscard]] bool inputsFinite(const ReferenceSample& ref, const Measurement& meas) {
@@ -36,9 +44,8 @@ void NnController::init(const NnControllerParams& params) {
 
 void NnController::reset() {
   SplitMix64 rng(params_.seed);
-  active_ = 0U;
-  NnVMatrix& v = v_[active_];
-  NnWMatrix& w = w_[active_];
+  NnVMatrix& v = v_;
+  NnWMatrix& w = w_;
   // V̂ first, column-major, so V̂(0) does not depend on whether Ŵ is randomised.
   if (params_.init_v_range > 0.0) {
     for (Eigen::Index j = 0; j < kNnHidden; ++j) {
@@ -58,25 +65,23 @@ void NnController::reset() {
   } else {
     w.setZero();
   }
-  w_[1U - active_].setZero();
-  v_[1U - active_].setZero();
   refreshNorms();
 }
 
 const NnWMatrix& NnController::w() const {
-  return w_[active_];
+  return w_;
 }
 
 const NnVMatrix& NnController::v() const {
-  return v_[active_];
+  return v_;
 }
 
 void NnController::setWeights(const NnWMatrix& w, const NnVMatrix& v) {
   if (!w.allFinite() || !v.allFinite()) {
     return;  // rejected: keep the current (finite) weights
   }
-  w_[active_] = w;
-  v_[active_] = v;
+  w_ = w;
+  v_ = v;
   refreshNorms();
 }
 
@@ -98,8 +103,8 @@ bool NnController::paramsValid(const NnControllerParams& p) {
 }
 
 void NnController::refreshNorms() {
-  w_sq_norm_ = w_[active_].squaredNorm();
-  v_sq_norm_ = v_[active_].squaredNorm();
+  w_sq_norm_ = w_.squaredNorm();
+  v_sq_norm_ = v_.squaredNorm();
 }
 
 ControllerOutput NnController::step(const ReferenceSample& ref, const Measurement& meas) {
@@ -140,8 +145,8 @@ ControllerOutput NnController::step(const ReferenceSample& ref, const Measuremen
   }
 
   // ---- Forward pass with the previous step's weights ----
-  const NnWMatrix& w = w_[active_];
-  const NnVMatrix& v = v_[active_];
+  NnWMatrix& w = w_;
+  NnVMatrix& v = v_;
   NnInputBarVector x_bar;
   x_bar[0] = 1.0;  // bias input
   x_bar.segment<kDof>(1 + kNnBlockEtaDDot) = ref.eta_d_dot;
@@ -151,15 +156,43 @@ ControllerOutput NnController::step(const ReferenceSample& ref, const Measuremen
   x_bar.segment<kDof>(1 + kNnBlockEta) = meas.eta;
   x_bar.tail<kNnInputs>().array() *= params_.input_scale.array();
 
+  // z = V̂ᵀx̄. Every z_h is summed over the inputs in index order, row by row of V̂ (stored row-major): the
+  // order of every sum is fixed here, so the bits are the same on every target, and the inner loop is
+  // element-wise (the compiler may vectorise it without reordering a sum).
+  // Blocks of kZBlock hidden units: their running sums stay in registers over the 31 inputs.
   NnHiddenVector z;
-  z.noalias() = v.transpose() * x_bar;
+  constexpr Eigen::Index kZBlock = 12;
+  static_assert(kNnHidden % kZBlock == 0);
+  for (Eigen::Index h0 = 0; h0 < kNnHidden; h0 += kZBlock) {
+    std::array<Scalar, kZBlock> acc{};
+    for (Eigen::Index t = 0; t < kZBlock; ++t) {
+      acc[static_cast<std::size_t>(t)] = v(0, h0 + t) * x_bar[0];
+    }
+    for (Eigen::Index i = 1; i < kNnInputsBar; ++i) {
+      const Scalar xi = x_bar[i];
+      for (Eigen::Index t = 0; t < kZBlock; ++t) {
+        acc[static_cast<std::size_t>(t)] += v(i, h0 + t) * xi;
+      }
+    }
+    for (Eigen::Index t = 0; t < kZBlock; ++t) {
+      z[h0 + t] = acc[static_cast<std::size_t>(t)];
+    }
+  }
   NnHiddenBarVector sigma_bar;
   sigma_bar[0] = 1.0;  // bias unit
-  for (Eigen::Index h = 0; h < kNnHidden; ++h) {
-    sigma_bar[h + 1] = logistic(z[h]);
-  }
+  portableLogistic<kNnHidden>(z.data(),
+                              sigma_bar.data() + 1);  // no libm call: vectorises, same bits everywhere
+  // f̂ = Ŵᵀσ̄, summed over the hidden units in index order (six running sums).
   Vector6 f_hat;
-  f_hat.noalias() = w.transpose() * sigma_bar;
+  for (Eigen::Index k = 0; k < kDof; ++k) {
+    f_hat[k] = w(0, k) * sigma_bar[0];
+  }
+  for (Eigen::Index i = 1; i < kNnHiddenBar; ++i) {
+    const Scalar si = sigma_bar[i];
+    for (Eigen::Index k = 0; k < kDof; ++k) {
+      f_hat[k] += w(i, k) * si;
+    }
+  }
 
   const Scalar z_norm = std::sqrt(w_sq_norm_ + v_sq_norm_);  // ‖Ẑ‖_F of the previous weights
   const Scalar robust_gain = params_.kz * (z_norm + params_.z_bound);
@@ -176,18 +209,27 @@ ControllerOutput NnController::step(const ReferenceSample& ref, const Measuremen
     return out;
   }
 
-  // ---- Tuning laws, forward Euler, both at the previous weights, written out of place ----
+  // ---- Tuning laws, forward Euler, both at the previous weights ----
   const Scalar dt = params_.dt_s;
-  const Scalar r_norm = r.norm();
+  const Scalar r_norm = std::sqrt(dotInOrder(r, r));
   const Scalar w_rate = dt * params_.f_gain;                    // dt·f
   const Scalar v_rate = dt * params_.g_gain;                    // dt·g
   const Scalar w_keep = 1.0 - w_rate * params_.kappa * r_norm;  // 1 − dt·κ·f·‖r‖ (e-modification)
   const Scalar v_keep = 1.0 - v_rate * params_.kappa * r_norm;  // 1 − dt·κ·g·‖r‖
 
+  // Ŵr over all 61 rows, summed over the six outputs in index order (column by column of Ŵ).
+  NnHiddenBarVector w_r;
+  for (Eigen::Index i = 0; i < kNnHiddenBar; ++i) {
+    w_r[i] = w(i, 0) * r[0];
+  }
+  for (Eigen::Index k = 1; k < kDof; ++k) {
+    const Scalar rk = r[k];
+    for (Eigen::Index i = 0; i < kNnHiddenBar; ++i) {
+      w_r[i] += w(i, k) * rk;
+    }
+  }
   // a = dt·f·(σ̄ − σ̂′z): bias entry dt·f·1 (σ̂′ has a zero row there), hidden entries σ − σ′z.
   // b = dt·g·σ̂′ᵀŴr = dt·g·σ′ ⊙ (Ŵ rows 1..60)·r — the bias row of Ŵ does not feed back into V̂.
-  NnHiddenVector w_hidden_r;
-  w_hidden_r.noalias() = w.bottomRows<kNnHidden>() * r;
   NnHiddenBarVector a;
   NnHiddenVector b;
   a[0] = w_rate;
@@ -195,21 +237,50 @@ ControllerOutput NnController::step(const ReferenceSample& ref, const Measuremen
     const Scalar s = sigma_bar[h + 1];
     const Scalar s_prime = s * (1.0 - s);
     a[h + 1] = w_rate * (s - s_prime * z[h]);
-    b[h] = v_rate * (s_prime * w_hidden_r[h]);
+    b[h] = v_rate * (s_prime * w_r[h + 1]);
   }
 
-  NnWMatrix& w_next = w_[1U - active_];
-  NnVMatrix& v_next = v_[1U - active_];
-  // Out-of-place rank-1 updates, then the norms: Eigen vectorises both (the element loops with a running
-  // Σ value² were bound by that one dependent add chain: BM_NnControllerStep 2.0 → 1.7 µs CPU).
-  w_next.noalias() = w_keep * w + a * r.transpose();
-  v_next.noalias() = v_keep * v + x_bar * b.transpose();
-  const Scalar w_sq = w_next.squaredNorm();
-  const Scalar v_sq = v_next.squaredNorm();
-  if (!std::isfinite(w_sq + v_sq)) {
-    return fault_output(kFaultNonFiniteOutput);  // candidate discarded: the last finite weights stay
+  // The norms of the updated weights without a pass over them (docs/nn-controller.md §13):
+  //   ‖kŴ + a rᵀ‖² = k²‖Ŵ‖² + 2k·aᵀ(Ŵr) + ‖a‖²‖r‖²,   ‖kV̂ + x̄ bᵀ‖² = k²‖V̂‖² + 2k·bᵀz + ‖x̄‖²‖b‖²
+  // (z = V̂ᵀx̄ and Ŵr are already here). Exact in real arithmetic; in floating point each step adds a few
+  // ulp of relative error to the cached value, never fed back into the weights themselves.
+  // They are also the guard, before anything is written: when every term is finite, every updated weight
+  // is finite (|k·v| ≤ √(k²‖V̂‖²) and |x̄ᵢbⱼ| ≤ √(‖x̄‖²‖b‖²), both below 1.4e154), so a non-finite sum is the
+  // only way the update could overflow, and then it is not made.
+  // Written so that a zero factor gives a zero term even when its partner alone would overflow (k·‖Ŵ‖, not
+  // k²‖Ŵ‖²; Σ(aᵢ‖r‖)², not ‖a‖²‖r‖²): a huge gain with r = 0 or Ŵ = 0 updates to finite weights, as the
+  // element-wise update itself does. ‖x̄‖ ≥ 1 (the bias input), so ‖x̄‖²‖b‖² overflows only when x̄bᵀ does.
+  const Scalar w_keep_norm = w_keep * std::sqrt(w_sq_norm_);
+  const Scalar v_keep_norm = v_keep * std::sqrt(v_sq_norm_);
+  Scalar a_r_sq = 0.0;
+  for (Eigen::Index i = 0; i < kNnHiddenBar; ++i) {
+    const Scalar ai_r = a[i] * r_norm;
+    a_r_sq += ai_r * ai_r;
   }
-  active_ = 1U - active_;
+  const Scalar w_sq_sum = w_keep_norm * w_keep_norm + 2.0 * (w_keep * dotInOrder(a, w_r)) + a_r_sq;
+  const Scalar v_sq_sum = v_keep_norm * v_keep_norm + 2.0 * (v_keep * dotInOrder(b, z)) +
+                          dotInOrder(x_bar, x_bar) * dotInOrder(b, b);
+  if (!std::isfinite(w_sq_sum + v_sq_sum)) {     // before any clamp: std::max would turn a NaN into 0
+    return fault_output(kFaultNonFiniteOutput);  // no update: the last finite weights stay
+  }
+  // A norm is ≥ 0; the sum of the three terms can round below 0 only when the weights are ≈ 0.
+  const Scalar w_sq = std::max(0.0, w_sq_sum);
+  const Scalar v_sq = std::max(0.0, v_sq_sum);
+  // In place, element-wise (the same values as keep·Ŵ + a rᵀ and keep·V̂ + x̄ bᵀ evaluated whole).
+  for (Eigen::Index k = 0; k < kDof; ++k) {
+    const Scalar rk = r[k];
+    for (Eigen::Index i = 0; i < kNnHiddenBar; ++i) {
+      w(i, k) = w_keep * w(i, k) + a[i] * rk;
+    }
+  }
+  for (Eigen::Index i = 0; i < kNnInputsBar; ++i) {
+    const Scalar xi = x_bar[i];
+    // Unrolled: the loop's own counting was a third of this loop's instructions (60 = 6 × 10).
+#pragma GCC unroll 10
+    for (Eigen::Index h = 0; h < kNnHidden; ++h) {
+      v(i, h) = v_keep * v(i, h) + xi * b[h];
+    }
+  }
   w_sq_norm_ = w_sq;
   v_sq_norm_ = v_sq;
 
@@ -218,8 +289,8 @@ ControllerOutput NnController::step(const ReferenceSample& ref, const Measuremen
     const Scalar z_norm_next = std::sqrt(w_sq_norm_ + v_sq_norm_);
     if (z_norm_next > params_.weight_norm_limit) {
       const Scalar shrink = params_.weight_norm_limit / z_norm_next;
-      w_[active_] *= shrink;
-      v_[active_] *= shrink;
+      w *= shrink;
+      v *= shrink;
       w_sq_norm_ *= shrink * shrink;
       v_sq_norm_ *= shrink * shrink;
       out.faults |= kFaultWeightNorm;

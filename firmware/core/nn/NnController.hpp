@@ -18,26 +18,28 @@
 // (A printed "F σ̂ rᵀ" means σ̄, the only conformable reading with Ŵ 61×6; docs/nn-controller.md §5.)
 //
 // PD mode: τ_η = Kv r, weights untouched, f̂ = 0.
-// Guards (never a NaN out): non-finite reference or measurement → kFaultNonFiniteInput; a non-finite τ
-// or non-finite weights after the update (detected through ‖Ŵ‖²+‖V̂‖², which is non-finite iff some
-// weight is non-finite or the weights are so large (> ~1e154) that their norm overflows) →
-// kFaultNonFiniteOutput, weights left at the last finite values. On either fault every vector of the
-// output is zero; w_norm and v_norm still report the (held) weights. Optional projection: if
-// weight_norm_limit > 0 and ‖Ẑ‖_F exceeds it after the update, Ŵ and V̂ are scaled by the same factor
-// onto the ball and kFaultWeightNorm (informational, output still valid) is set.
+// Guards (never a NaN out): non-finite reference or measurement → kFaultNonFiniteInput; a non-finite τ, or
+// an update whose weights would not all be finite (detected before anything is written, through the
+// predicted ‖Ŵ⁺‖²+‖V̂⁺‖², which is non-finite iff some updated weight would be non-finite or so large
+// (> ~1e154) that the norm overflows) → kFaultNonFiniteOutput, weights left at the last finite values. On
+// either fault every vector of the output is zero; w_norm and v_norm still report the (held) weights.
+// Optional projection: if weight_norm_limit > 0 and ‖Ẑ‖_F exceeds it after the update, Ŵ and V̂ are scaled
+// by the same factor onto the ball and kFaultWeightNorm (informational, output still valid) is set.
 //
-// Storage and cost. Two weight buffers (current + candidate, 2 × 2226 doubles = 35.6 KB) make "restore
-// the last finite weights" free: the update is written out of place into the candidate buffer and
-// committed by flipping an index. No heap, no exceptions, fixed loop bounds. reset() regenerates the
-// seeded weights from the PRNG instead of keeping a third copy.
-// Floating-point operations per NN-mode step (n̄ = 31, N_h = 60, N̄_h = 61, m = 6; a multiply-add = 2):
-//   forward  ≈ 2·n̄·N_h (z: 3 660) + 2·N̄_h·m (f̂: 726) + J(η), η̇ = Jν, Jᵀτ_η, errors, scaling, σ (~370)
-//            ≈ 4 750 flops + 60 exp + 6 sin/cos + 2 remainder + 1 sqrt
-//   update   ≈ 5·n̄·N_h (V̂ law 3/elem + its ‖·‖² 2/elem: 9 300) + 5·N̄_h·m (Ŵ: 1 830)
-//            + 2·N_h·m (Ŵr: 660) + σ′, σ′⊙z, prescaling (~410) ≈ 12 200 flops + 1 sqrt
-//   total    ≈ 17 000 flops per step → 17 MFLOP/s at 1 kHz. PD mode ≈ 250 flops + 6 sin/cos.
-// The weight norms for the robust term are accumulated inside the update loops and cached, so ‖Ẑ‖_F
-// costs nothing extra in the forward pass.
+// Arithmetic (docs/nn-controller.md §13). One copy of the weights (Ŵ 61×6 column-major, V̂ 31×60 row-major:
+// 17.8 KB), updated in place once the guard has passed. Every sum runs in a fixed index order written out in
+// NnController.cpp (not Eigen's), with no fused multiply-add (-ffp-contract=off) and the logistic from the
+// core's own exp (PortableExp.hpp), so the step gives the same bits on every target; the element-wise inner
+// loops vectorise where the target has SIMD. The updated norms come from
+//   ‖kŴ + a rᵀ‖² = k²‖Ŵ‖² + 2k·aᵀ(Ŵr) + ‖a‖²‖r‖²,  ‖kV̂ + x̄ bᵀ‖² = k²‖V̂‖² + 2k·bᵀz + ‖x̄‖²‖b‖²
+// with z = V̂ᵀx̄ and Ŵr already at hand, instead of two passes over the weights; the cached norms then carry a
+// relative error that grows by at most a few ulp per step (NnNormIdentityTest), which only the robust term
+// and the projection see. No heap, no exceptions, fixed loop bounds. reset() regenerates the seeded weights
+// from the PRNG. Floating-point operations per NN-mode step (n̄ = 31, N_h = 60, N̄_h = 61, m = 6; a
+// multiply-add = 2; itemised in tests/bench/CoreBench.cpp):
+//   forward  z = V̂ᵀx̄ 3 660, σ (own exp) 2 220, f̂ = Ŵᵀσ̄ 726, J(η), errors, τ ~255   ≈ 6 860 + 6 sin/cos
+//   update   V̂ 5 580, Ŵ 1 098, Ŵr 671, a, b 420, the norms 616, ‖r‖ and factors 19   ≈ 8 400 + 4 sqrt
+//   total    ≈ 15 300 flops per step. PD mode ≈ 250 flops + 6 sin/cos.
 #pragma once
 
 #include <array>
@@ -62,7 +64,7 @@ class NnController {
   /// loader validates them; see paramsValid()). O(N_h·n̄ + N̄_h·m), no heap.
   void init(const NnControllerParams& params);
 
-  /// One control step (see the file comment). Time: O(N_h·(n̄ + m)) — about 17 kflop, constant.
+  /// One control step (see the file comment). Time: O(N_h·(n̄ + m)) — about 15 kflop, constant.
   [[nodiscard]] ControllerOutput step(const ReferenceSample& ref, const Measurement& meas);
 
   /// Weights back to the seeded initial values of the current params. O(N_h·n̄ + N̄_h·m).
@@ -91,11 +93,10 @@ class NnController {
   void refreshNorms();
 
   NnControllerParams params_{};
-  std::array<NnWMatrix, 2> w_{};  //!< [current, candidate], index by active_
-  std::array<NnVMatrix, 2> v_{};
-  std::size_t active_ = 0U;
-  Scalar w_sq_norm_ = 0.0;  //!< ‖Ŵ‖_F² of the current weights
-  Scalar v_sq_norm_ = 0.0;  //!< ‖V̂‖_F² of the current weights
+  NnWMatrix w_ = NnWMatrix::Zero();  //!< Ŵ, updated in place
+  NnVMatrix v_ = NnVMatrix::Zero();  //!< V̂, updated in place
+  Scalar w_sq_norm_ = 0.0;           //!< ‖Ŵ‖_F² of the current weights
+  Scalar v_sq_norm_ = 0.0;           //!< ‖V̂‖_F² of the current weights
 };
 
 }  // namespace auv::core

@@ -25,9 +25,12 @@ inline constexpr int kNnBlockEta = 4 * kDof;       //!< η    [m, rad]
 using NnInputVector = Eigen::Matrix<Scalar, kNnInputs, 1>;
 using NnInputBarVector = Eigen::Matrix<Scalar, kNnInputsBar, 1>;  //!< x̄ = [1; x]
 using NnHiddenVector = Eigen::Matrix<Scalar, kNnHidden, 1>;
-using NnHiddenBarVector = Eigen::Matrix<Scalar, kNnHiddenBar, 1>;   //!< σ̄ = [1; σ]
-using NnVMatrix = Eigen::Matrix<Scalar, kNnInputs + 1, kNnHidden>;  //!< V̂ 31×60
-using NnWMatrix = Eigen::Matrix<Scalar, kNnHidden + 1, kDof>;       //!< Ŵ 61×6
+using NnHiddenBarVector = Eigen::Matrix<Scalar, kNnHiddenBar, 1>;  //!< σ̄ = [1; σ]
+/// V̂ 31×60, stored row by row: the 60 weights of one input are adjacent, so z = V̂ᵀx̄ and the V̂ update run
+/// along contiguous rows (NnController.cpp). The storage order changes no value and no index: v(i, j) is
+/// input i, hidden unit j.
+using NnVMatrix = Eigen::Matrix<Scalar, kNnInputs + 1, kNnHidden, Eigen::RowMajor>;
+using NnWMatrix = Eigen::Matrix<Scalar, kNnHidden + 1, kDof>;  //!< Ŵ 61×6
 
 enum class ControllerMode : std::uint8_t {
   kNn,  //!< PD + NN feed-forward + robustifying term, weights adapted online
