@@ -17,7 +17,14 @@ option(AUV_CORE_ONLY "Build only the OS-free core (bare-metal / cross check)" OF
 # one FMA by default in C++ wherever the target has the instruction (aarch64, the Cortex-M7's vfma.f64; not
 # x86-64's baseline SSE2), which rounds once instead of twice and makes a cross-built run differ from the
 # host's in the last bits. docs/vehicle-computer.md records the cross-vs-host comparison this buys.
-add_compile_options(-ffp-contract=off)
+# AUV_FP_CONTRACT=ON (the x86-64-v3 benchmark preset only) lets GCC fuse instead: faster where the target has
+# FMA, deterministic run to run, but not the committed digests' bits (docs/benchmarks.md §5).
+option(AUV_FP_CONTRACT "Allow fused multiply-add contraction (gives up the same bits on every target)" OFF)
+if(AUV_FP_CONTRACT)
+  add_compile_options(-ffp-contract=fast)
+else()
+  add_compile_options(-ffp-contract=off)
+endif()
 # ... and the same order of every sum. Eigen vectorises with the target's SIMD unit: two-lane SSE2 on x86-64,
 # NEON on aarch64 (whose multiply-add packets are fused by intrinsic, which -ffp-contract=off cannot reach),
 # nothing for doubles on armhf and the M7. The packets change the order of the additions in the NN's

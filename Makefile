@@ -13,7 +13,8 @@
 #                 (hil-soak) and the libFuzzer targets (fuzz, FUZZ_SECONDS each)
 #   make demo   — the paper's experiment offline and over CAN (auv_sim + auv_fw on vcan), metrics table, plots
 #   make bench  — Google Benchmark programs, the control step's tail (auv_core_tail) and the loop-jitter benchmark
-#                 interleaved with cyclictest (not part of make test; docs/benchmarks.md)
+#                 interleaved with cyclictest, then the NN/allocation/tick benchmarks again in the x86-64-v3
+#                 preset (AVX2 + FMA) where the CPU has it (not part of make test; docs/benchmarks.md)
 PRESET ?= release
 JOBS ?= $(shell nproc)
 BUILD_DIR := build/$(PRESET)
@@ -186,6 +187,7 @@ demo: build
 
 bench: build
 	./tests/bench/run.sh $(BUILD_DIR)
+	JOBS=$(JOBS) ./tests/bench/run_v3.sh
 
 # make fuzz — coverage-guided fuzzing with libFuzzer (docs/fuzzing.md): configures and builds the fuzz preset
 # (clang-14, ASan + UBSan, tests/fuzz only) and runs fuzz_frames, fuzz_config and fuzz_node one after the other
