@@ -12,9 +12,10 @@
 //  2. Redistributed pseudo-inverse (Redistribution.hpp, ≤ max_redistribution_iterations ≤ kMaxThrusters
 //     passes). Result clamped to the box. If it meets τ_r (scaled residual ≤ 1e-9·max(1, ‖Sτ‖)) → done
 //     (exact), without the LP below.
-//  3. Exact maximal direction-preserving scaling (DirectionPreservingScaling.hpp: LP vertex search, ≤ 816
-//     3×3 solves): α*·τ_r with the largest α* ∈ [0, 1] the box allows. Infeasible (rate windows exclude
-//     every multiple of τ_r, e.g. α = 0) → no candidate.
+//  3. Exact maximal direction-preserving scaling (DirectionPreservingScaling.hpp: the LP vertex search's
+//     answer, found by a dual simplex warm-started from the previous tick's optimal basis and certified, the
+//     full ≤ 816-solve search only where no certificate can be given): α*·τ_r with the largest α* ∈ [0, 1]
+//     the box allows. Infeasible (rate windows exclude every multiple of τ_r, e.g. α = 0) → no candidate.
 //  4. Choice (only when 2 did not meet τ): among {RPI result, scaled result (if any), plain clipping
 //     clamp(f_u)} take the smallest direction error (WrenchDirection metric, moments divided by the
 //     characteristic length), ties (≤ 1e-9 rad) broken by the smaller scaled residual. Clipping is a
@@ -90,6 +91,7 @@ bool ControlAllocator::init(const ThrusterLayout& layout, const AllocationParams
 void ControlAllocator::rebuild() {
   rank_ = weightedPseudoInverse(b_, inv_sqrt_w_, enabled_, pinv_);
   nullity_ = weightedNullBasis(b_, inv_sqrt_w_, enabled_, pinv_, null_basis_);
+  scaling_warm_.basis = {-1, -1, -1};  // another LP: the next scaling starts from its default basis
 }
 
 void ControlAllocator::setThrusterEnabled(int index, bool enabled) {
@@ -199,7 +201,9 @@ AllocationResult ControlAllocator::allocate(const Vector6& tau_body) {
         // Candidates: RPI, plain clipping, exact maximal scaling. Smallest direction error wins.
         std::array<ThrusterVector, 3> cand{f_rpi, clampToBox(f_u, lo, hi), ThrusterVector::Zero()};
         const int n_cand =
-            maxDirectionPreservingScale(f_u, null_basis_, nullity_, enabled_, lo, hi, cand[2]) ? 3 : 2;
+            maxDirectionPreservingScale(f_u, null_basis_, nullity_, enabled_, lo, hi, cand[2], &scaling_warm_)
+                ? 3
+                : 2;
         constexpr std::array<AllocationMethod, 3> kCandMethod{
             AllocationMethod::kRedistributedBest, AllocationMethod::kClipped, AllocationMethod::kScaled};
         Scalar best_err = 0.0;

@@ -10,6 +10,7 @@
 #include "core/Types.hpp"
 #include "core/allocation/AllocationResult.hpp"
 #include "core/allocation/AllocationTypes.hpp"
+#include "core/allocation/DirectionPreservingScaling.hpp"
 #include "core/allocation/ThrusterEffectiveness.hpp"
 #include "core/allocation/ThrusterParams.hpp"
 
@@ -73,6 +74,7 @@ class ControlAllocator {
   ThrusterVector step_n_ = ThrusterVector::Zero();  //!< rate·dt per tick, 0 = unlimited [N]
   ThrusterVector prev_n_ = ThrusterVector::Zero();  //!< rate-limit memory [N]
   ThrusterMask enabled_ = 0U;
+  ScalingWarmStart scaling_warm_{};  //!< optimal LP basis of the last scaling (speed only, not the result)
   int nullity_ = 0;
   int rank_ = 0;
   int iterations_ = 0;
