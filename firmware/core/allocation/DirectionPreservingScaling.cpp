@@ -24,10 +24,10 @@
 //     (α < A − 2G): the first vertex of H replaces whatever E kept before it, and nothing outside H can
 //     replace a vertex of H. So E over R keeps the same vertex as E over all rows, with the same
 //     arithmetic: bit-identical. Otherwise (or when 1 or 2 fail: infeasible box, singular basis, an
-//     unbounded face, |R| > 10) the full E runs.
+//     unbounded face, |R| > 14) the full E runs.
 //
 // Cost and bound: typically 0–3 pivots of ≤ 18 row tests each, one certificate (≤ 18 row tests for a
-// vertex or a segment, ≤ 18·18 2-D clips for a polygon) and ≤ C(|R|, 3) subsets, |R| ≤ 10 (usually 3–5),
+// vertex or a segment, ≤ 18·18 2-D clips for a polygon) and ≤ C(|R|, 3) subsets, |R| ≤ 14 (usually 3–5),
 // instead of 816 Cramer solves; the full enumeration remains the bounded worst case. All loops have fixed
 // bounds; no heap; plain scalar arithmetic in a fixed order.
 #include "core/allocation/DirectionPreservingScaling.hpp"
@@ -55,9 +55,11 @@ constexpr Scalar kRatioMin = 1e-9;        //!< simplex: smaller |λ| is no pivot
 constexpr Scalar kBasisDetMin = 1e-12;    //!< simplex: |det| of a usable basis [-]
 constexpr Scalar kGap = 1e-9;             //!< G of the certificate (≫ the 1e-12 tie window) [-]
 constexpr Scalar kDualMin = 1e-4;         //!< duals below count as 0 for the neighbourhood bound [-]
+constexpr Scalar kDualRoundoff = 1e-12;   //!< a dual this far below 0 is rounding (bounded in the proof)
 constexpr Scalar kSlop = 1e-9;            //!< rounding allowance added to every certificate radius [-]
 constexpr Scalar kIdentitySlop = 1e-11;   //!< rounding of Σ y_i a_i = e_α over the LP's extent [-]
-constexpr int kMaxCertRows = 10;          //!< |R| above → full enumeration (C(10, 3) = 120 subsets)
+constexpr int kMaxCertRows = 14;          //!< |R| above → full enumeration (C(14, 3) = 364 subsets)
+constexpr int kMaxCertVertices = 64;      //!< feasible vertices kept from R; more → full enumeration
 constexpr Scalar kInf = std::numeric_limits<Scalar>::infinity();
 
 using LpRow = Eigen::Matrix<Scalar, 1, kLpVars>;
@@ -225,39 +227,55 @@ VertexChoice enumerateVertices(LpConstraints& lp, int m, const RowList& idx, int
   return v;
 }
 
-/// Step 3's gap test over the subsets of idx[0 … n−1]: true if the largest α A of a feasible vertex is
-/// ≥ alpha_star − G and no feasible vertex has α in [A − 2G, A − G]. Two passes over ≤ C(10, 3) subsets.
-bool gapHolds(LpConstraints& lp, int m, const RowList& idx, int n, Scalar alpha_star) {
+/// Step 3 over the subsets of idx[0 … n−1] (≤ C(14, 3) = 364): every vertex and its feasibility computed
+/// once, with E's arithmetic, the feasible ones kept (≤ 64, else false); then the gap test (the largest
+/// feasible α A ≥ alpha_star − G, no feasible α in [A − 2G, A − G]) and E's choice replayed over the feasible
+/// vertices in order (an infeasible vertex is never kept by E). False when the gap test fails or no vertex is
+/// feasible.
+bool certifiedChoice(LpConstraints& lp, int m, const RowList& idx, int n, Scalar alpha_star,
+                     VertexChoice& v) {
+  std::array<Vector3, kMaxCertVertices> feasible{};
+  int n_feasible = 0;
+  bool overflow = false;
   Scalar a_max = -kInf;
-  for (int pass = 0; pass < 2; ++pass) {
-    bool gap = true;
-    forEachSubset(lp, m, idx, n,
-                  [&](const Vector3& a0, const Vector3& a1, const Vector3& a2, const Vector3& a01, Scalar b0,
-                      Scalar b1, Scalar b2) {
-                    const Scalar det = a01.dot(a2);
-                    if (std::abs(det) < kVertexDetMin) {
+  forEachSubset(lp, m, idx, n,
+                [&](const Vector3& a0, const Vector3& a1, const Vector3& a2, const Vector3& a01, Scalar b0,
+                    Scalar b1, Scalar b2) {
+                  const Scalar det = a01.dot(a2);
+                  if (std::abs(det) < kVertexDetMin) {
+                    return;
+                  }
+                  const Vector3 x = (b0 * a1.cross(a2) + b1 * a2.cross(a0) + b2 * a01) / det;
+                  if (x.allFinite() && lp.satisfied(x)) {
+                    if (n_feasible == kMaxCertVertices) {
+                      overflow = true;
                       return;
                     }
-                    const Vector3 x = (b0 * a1.cross(a2) + b1 * a2.cross(a0) + b2 * a01) / det;
-                    if (!x.allFinite()) {
-                      return;
-                    }
-                    if (pass == 0) {
-                      if (x(0) > a_max && lp.satisfied(x)) {
-                        a_max = x(0);
-                      }
-                    } else if (x(0) >= a_max - 2.0 * kGap && x(0) <= a_max - kGap && lp.satisfied(x)) {
-                      gap = false;
-                    }
-                  });
-    if (pass == 0 && !(a_max >= alpha_star - kGap)) {
+                    feasible[static_cast<std::size_t>(n_feasible++)] = x;
+                    a_max = std::max(a_max, x(0));
+                  }
+                });
+  if (overflow || n_feasible == 0 || !(a_max >= alpha_star - kGap)) {
+    return false;
+  }
+  for (int c = 0; c < n_feasible; ++c) {
+    const Scalar alpha = feasible[static_cast<std::size_t>(c)](0);
+    if (alpha >= a_max - 2.0 * kGap && alpha <= a_max - kGap) {
       return false;
     }
-    if (pass == 1) {
-      return gap;
+  }
+  v = VertexChoice{};
+  for (int c = 0; c < n_feasible; ++c) {
+    const Vector3& x = feasible[static_cast<std::size_t>(c)];
+    const Scalar z_norm = x.tail<2>().norm();
+    if (!v.found || x(0) > v.best_alpha + 1e-12 || (x(0) >= v.best_alpha - 1e-12 && z_norm < v.best_z)) {
+      v.found = true;
+      v.best_alpha = x(0);
+      v.best_z = z_norm;
+      v.best_x = x;
     }
   }
-  return false;
+  return true;
 }
 
 struct SimplexResult {
@@ -291,7 +309,8 @@ bool evaluateBasis(const LpConstraints& lp, const Basis& basis, SimplexResult& s
   return s.x.allFinite();
 }
 
-/// A usable start: right pinned rows for m, distinct in-range rows, regular, dual feasible (y ≥ 0).
+/// A usable start: right pinned rows for m, distinct in-range rows, regular, dual feasible (y ≥ 0 up to
+/// rounding).
 bool startUsable(const LpConstraints& lp, int m, const Basis& basis, SimplexResult& s) {
   int pinned = 0;
   for (std::size_t i = 0; i < 3; ++i) {
@@ -314,7 +333,7 @@ bool startUsable(const LpConstraints& lp, int m, const Basis& basis, SimplexResu
   if (pinned != 3 - m || !evaluateBasis(lp, basis, s)) {
     return false;
   }
-  return std::all_of(s.y.begin(), s.y.end(), [](Scalar y) { return y >= 0.0; });
+  return std::all_of(s.y.begin(), s.y.end(), [](Scalar y) { return y >= -kDualRoundoff; });
 }
 
 /// {α ≤ 1, the rows with the longest z-part and the largest z-area with it}: dual feasible (y = e_α).
@@ -475,14 +494,22 @@ int certifiedRows(const LpConstraints& lp, const SimplexResult& s, RowList& rows
     const auto jj = static_cast<std::size_t>(j);
     slack[jj] = lp.b[jj] - lp.a[jj].dot(s.x);
   }
+  // α* − α(x) = Σ y_i s_i(x). A dual that rounding left slightly negative (≥ −1e-12) adds at most
+  // |y_i|·max s_i, and s_i ≤ b_i + b_ī + 2τ over the τ-feasible points (ī the mirror row).
   Scalar y_sum = 0.0;
+  Scalar negative_term = 0.0;
   for (std::size_t i = 0; i < 3; ++i) {
-    if (!(s.y[i] >= 0.0)) {
+    if (!(s.y[i] >= -kDualRoundoff)) {
       return -1;
     }
-    y_sum += s.y[i];
+    if (s.y[i] >= 0.0) {
+      y_sum += s.y[i];
+    } else {
+      const auto r = static_cast<std::size_t>(s.basis[i]);
+      negative_term -= s.y[i] * (lp.b[r] + lp.b[r ^ 1U] + 2.0 * kVertexFeasTol);
+    }
   }
-  const Scalar numerator = 3.0 * kGap + kVertexFeasTol * y_sum + kIdentitySlop;
+  const Scalar numerator = 3.0 * kGap + kVertexFeasTol * y_sum + negative_term + kIdentitySlop;
   // S: pinned rows (exact, bound 0) and rows with a usable dual (bound σ_i, at least τ).
   std::array<Vector3, 3> s_row{};
   std::array<Scalar, 3> s_bound{};
@@ -709,9 +736,8 @@ bool maxDirectionPreservingScale(const ThrusterVector& f_u, const NullBasis& nul
     }
     RowList rows{};
     const int n = certifiedRows(lp, s, rows);
-    if (n > 0 && gapHolds(lp, m, rows, n, s.x(0))) {
-      v = enumerateVertices(lp, m, rows, n);
-      certified = v.found;
+    if (n > 0 && certifiedChoice(lp, m, rows, n, s.x(0), v)) {
+      certified = true;
       if (warm != nullptr) {
         warm->last_subset_rows = n;
       }

@@ -49,7 +49,7 @@ struct ScalingWarmStart {
 /// carries the optimal basis from one call to the next.
 /// Loops: ≤ 2·kMaxThrusters + 2 = 18 constraint rows; ≤ 816 dual-simplex pivots (Bland's rule: no basis
 /// twice, C(18, 3) bases), each ≤ 18 row tests; the certificate ≤ 18·18 2-D clips; the enumeration over the
-/// certified rows ≤ C(10, 3) = 120 subsets, or over all rows ≤ C(18, 3) = 816 3×3 Cramer solves for k = 2
+/// certified rows ≤ C(14, 3) = 364 subsets, or over all rows ≤ C(18, 3) = 816 3×3 Cramer solves for k = 2
 /// (C(18, 2) = 153 for k = 1, 18 for k = 0), each with a feasibility scan of ≤ 18 + 1 row tests. No heap.
 [[nodiscard]] bool maxDirectionPreservingScale(const ThrusterVector& f_u, const NullBasis& null_basis,
                                                int nullity, ThrusterMask enabled, const ThrusterVector& lo,

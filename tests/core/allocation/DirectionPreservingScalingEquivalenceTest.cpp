@@ -181,7 +181,9 @@ TEST(DirectionPreservingScalingEquivalence, RandomCasesOnEveryLayoutAndNullity) 
   }
   report("random", total);
   EXPECT_GE(total.cases, 10000);
-  EXPECT_GT(total.certified, total.cases / 2);  // the fast path is the common one
+  // The fast path is the rule (all of them here when this was written): a pivot rule or certificate that got
+  // worse shows here even where the fallback keeps the answer right.
+  EXPECT_GE(total.certified, total.cases * 99 / 100);
 }
 
 TEST(DirectionPreservingScalingEquivalence, StructuredAndDegenerateCases) {
@@ -245,6 +247,7 @@ TEST(DirectionPreservingScalingEquivalence, StructuredAndDegenerateCases) {
   }
   report("structured", t);
   EXPECT_GT(t.cases, 3000);
+  EXPECT_GE(t.certified, t.cases * 95 / 100);
 }
 
 TEST(DirectionPreservingScalingEquivalence, SlowlyVaryingWrenchWithWarmStart) {
@@ -280,7 +283,49 @@ TEST(DirectionPreservingScalingEquivalence, SlowlyVaryingWrenchWithWarmStart) {
     }
   }
   report("sequence", t);
-  EXPECT_GT(t.certified, t.cases * 9 / 10);
+  EXPECT_GE(t.certified, t.cases * 99 / 100);
+}
+
+TEST(DirectionPreservingScalingEquivalence, BoxesAtTheEdgeOfFeasibility) {
+  // Boxes around a point α0·f_u + N z0 of the LP's subspace, some thrusters' windows moved off it by
+  // 1e-13 … 1e-6 N: feasible, infeasible and feasible only within the enumeration's 1e-9 slack — the cases
+  // where a wrong infeasibility proof or feasibility tolerance would show.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Tally t;
+  const ThrusterLayout layouts[3] = {test::blueRov2Heavy(), test::quadraticHeavy(), test::sixThrusterCube()};
+  for (int li = 0; li < 3; ++li) {
+    const ThrusterLayout& l = layouts[li];
+    const Problem s = problem(l, ThrusterVector::Ones(), firstThrustersMask(l.count));
+    ScalingWarmStart warm;
+    for (int k = 0; k < 3000; ++k) {
+      const Vector6 tau = randomWrench(rng, 1.0 + 5.0 * u(rng));
+      const ThrusterVector f_u = s.p * tau;
+      ThrusterVector f0 = u(rng) * f_u;
+      for (int j = 0; j < s.nullity; ++j) {
+        f0 += 20.0 * (u(rng) - 0.5) * s.n.col(j);
+      }
+      ThrusterVector lo = ThrusterVector::Zero();
+      ThrusterVector hi = ThrusterVector::Zero();
+      for (int i = 0; i < l.count; ++i) {
+        const double w = u(rng) < 0.5 ? 0.0 : 3.0 * u(rng);  // pinned or a window
+        const double shift =
+            u(rng) < 0.4 ? (u(rng) < 0.5 ? -1.0 : 1.0) * std::pow(10.0, -13.0 + 7.0 * u(rng)) : 0.0;
+        lo(i) = f0(i) - w + shift;
+        hi(i) = f0(i) + w + shift;
+        if (w > 0.0 && u(rng) < 0.5) {
+          (u(rng) < 0.5 ? lo(i) : hi(i)) = f0(i) + shift;  // the point on one bound
+        }
+      }
+      expectSame(f_u, s, lo, hi, warm, t, "edge", k);
+      if (HasFatalFailure()) {
+        return;
+      }
+    }
+  }
+  report("edge", t);
+  EXPECT_GT(t.feasible, t.cases / 10);
+  EXPECT_LT(t.feasible, t.cases * 9 / 10);
 }
 
 }  // namespace
