@@ -5,13 +5,27 @@
 
 #include <Eigen/Geometry>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace auv::core {
 namespace {
 
 constexpr Scalar kPi = std::numbers::pi_v<Scalar>;
+
+/// Every coefficient the same double, bit for bit (−0 ≠ +0, unlike ==).
+template <typename M>
+::testing::AssertionResult sameBits(const M& a, const M& b) {
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    if (std::bit_cast<std::uint64_t>(a.data()[i]) != std::bit_cast<std::uint64_t>(b.data()[i])) {
+      return ::testing::AssertionFailure()
+             << "coefficient " << i << ": " << a.data()[i] << " vs " << b.data()[i];
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
 
 TEST(KinematicsTest, RotationIsOrthonormalWithUnitDeterminant) {
   const Matrix3 r = rotationZyx(0.3, -0.4, 2.5);
@@ -61,6 +75,22 @@ TEST(KinematicsTest, EtaDotEqualsJacobianTimesNu) {
   nu << 0.5, -0.2, 0.1, 0.03, -0.02, 0.07;
   const Vector6 expected = jacobian(eta) * nu;
   EXPECT_LT((etaDot(eta, nu) - expected).norm(), 1e-15 * (1.0 + expected.norm()));
+}
+
+TEST(KinematicsTest, EulerTrigFormsGiveTheBitsOfTheAngleForms) {
+  // The simulator evaluates sin and cos once per pose and shares them (EulerTrig): same bits required.
+  for (const Scalar theta : {-0.7, 0.0, kPi / 2.0}) {
+    Vector6 eta;
+    eta << 1.0, -2.0, 3.0, 0.3, theta, 2.9;
+    Vector6 nu;
+    nu << 0.5, -0.2, 0.1, 0.03, -0.02, 0.07;
+    const EulerTrig trig = eulerTrig(eta);
+    EXPECT_EQ(trig.sth, std::sin(theta));
+    EXPECT_EQ(trig.cth, std::cos(theta));
+    EXPECT_TRUE(sameBits(rotationZyx(trig), rotationZyx(eta[kRoll], eta[kPitch], eta[kYaw])));
+    EXPECT_TRUE(sameBits(eulerRateTransform(trig), eulerRateTransform(eta[kRoll], eta[kPitch])));
+    EXPECT_TRUE(sameBits(etaDot(trig, nu), etaDot(eta, nu)));
+  }
 }
 
 TEST(KinematicsTest, EulerRateTransformStaysFiniteAtPitchSingularity) {
