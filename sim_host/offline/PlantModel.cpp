@@ -20,6 +20,10 @@ class NpsAuvPlant final : public PlantModel {
   [[nodiscard]] Vector6 etaDot(const Vector6& eta, const Vector6& nu) const override {
     return model_.etaDot(eta, nu);
   }
+  [[nodiscard]] State12 derivative(const State12& x, const Vector6& tau,
+                                   const CurrentSample& current) const override {
+    return model_.derivative(x, tau, current.mss);
+  }
 
  private:
   NpsAuvWrench model_;
@@ -37,12 +41,24 @@ class BlueRovPlant final : public PlantModel {
   [[nodiscard]] Vector6 etaDot(const Vector6& eta, const Vector6& nu) const override {
     return model_.etaDot(eta, nu);
   }
+  [[nodiscard]] State12 derivative(const State12& x, const Vector6& tau,
+                                   const CurrentSample& current) const override {
+    return model_.derivative(x, tau, current.ned_m_s);
+  }
 
  private:
   BlueRov2Heavy model_;
 };
 
 }  // namespace
+
+State12 PlantModel::derivative(const State12& x, const Vector6& tau, const CurrentSample& current) const {
+  const Vector6 eta = x.head<6>();
+  const Vector6 nu = x.tail<6>();
+  State12 dx;
+  dx << etaDot(eta, nu), nuDot(eta, nu, tau, current);
+  return dx;
+}
 
 std::unique_ptr<PlantModel> makeNpsAuvPlant(NpsVariant variant, const PlantMismatch& mismatch) {
   return std::make_unique<NpsAuvPlant>(variant, mismatch);

@@ -9,6 +9,7 @@
 #include "core/Types.hpp"
 #include "sim_host/plant/NpsAuvTypes.hpp"
 #include "sim_host/plant/PlantMismatch.hpp"
+#include "sim_host/plant/PlantState.hpp"
 
 namespace auv::sim {
 
@@ -37,6 +38,11 @@ class PlantModel {
                                       const CurrentSample& current) const = 0;
   /// η̇ = J(η)ν. O(1).
   [[nodiscard]] virtual Vector6 etaDot(const Vector6& eta, const Vector6& nu) const = 0;
+  /// [η̇; ν̇] at x = [η; ν]: the same bits as [etaDot(η, ν); nuDot(η, ν, τ, current)], in one call, the RK4
+  /// stage of the simulator. The vehicles' overrides evaluate what both halves need (the attitude's sines
+  /// and cosines) once. O(1).
+  [[nodiscard]] virtual State12 derivative(const State12& x, const Vector6& tau,
+                                           const CurrentSample& current) const;
 };
 
 /// NPS AUV II wrench form (docs/nps-auv-model.md §7). `corrected` selects the variant; `mismatch` (default:

@@ -13,7 +13,6 @@
 namespace auv::sim {
 
 namespace {
-using State12 = Eigen::Matrix<double, 12, 1>;
 constexpr double kNsPerS = 1e9;
 // What the simulated ESCs report beyond error_count and esc_index: a 4S Li-ion pack at rest (16 V), water
 // at 20 °C; current and rpm are not modelled by the thruster models and read 0 (docs/dronecan.md
@@ -354,11 +353,7 @@ void SimNode::advance(std::uint64_t tick) {
     bank_.step(t, h);
     tau_ = bank_.wrench(b_);
     const auto f = [this](double /*t*/, const State12& xs) -> State12 {
-      const core::Vector6 eta = xs.head<6>();
-      const core::Vector6 nu = xs.tail<6>();
-      State12 dx;
-      dx << plant_->etaDot(eta, nu), plant_->nuDot(eta, nu, tau_, current_);
-      return dx;
+      return plant_->derivative(xs, tau_, current_);  // [η̇; ν̇], one call per stage
     };
     x = rk4Step(f, t, x, h);
     t += h;

@@ -72,10 +72,19 @@ Matrix6 BlueRov2Heavy::damping(const Vector6& nu_r) const {
 }
 
 Vector6 BlueRov2Heavy::restoring(const Vector6& eta) const {
-  const Scalar sphi = std::sin(eta[core::kRoll]);
-  const Scalar cphi = std::cos(eta[core::kRoll]);
-  const Scalar sth = std::sin(eta[core::kPitch]);
-  const Scalar cth = std::cos(eta[core::kPitch]);
+  core::EulerTrig trig;  // yaw is not used
+  trig.sphi = std::sin(eta[core::kRoll]);
+  trig.cphi = std::cos(eta[core::kRoll]);
+  trig.sth = std::sin(eta[core::kPitch]);
+  trig.cth = std::cos(eta[core::kPitch]);
+  return restoring(trig);
+}
+
+Vector6 BlueRov2Heavy::restoring(const core::EulerTrig& trig) const {
+  const Scalar sphi = trig.sphi;
+  const Scalar cphi = trig.cphi;
+  const Scalar sth = trig.sth;
+  const Scalar cth = trig.cth;
   const Scalar w = params_.weight_n;
   const Scalar b = params_.buoyancy_n;
   // r_g = 0: the first moment of the weight vanishes; only the buoyancy moment arm remains.
@@ -92,16 +101,31 @@ Vector6 BlueRov2Heavy::restoring(const Vector6& eta) const {
   return g;
 }
 
-Vector6 BlueRov2Heavy::bodyCurrent(const Vector6& eta, const Vector3& current_ned_m_s) const {
-  const Matrix3 r = core::rotationZyx(eta[core::kRoll], eta[core::kPitch], eta[core::kYaw]);
+namespace {
+
+/// ν_c = [R(Θ)ᵀ v_c^n; 0].
+Vector6 bodyCurrentFrom(const Matrix3& r, const Vector3& current_ned_m_s) {
   Vector6 nu_c = Vector6::Zero();
   nu_c.head<3>() = r.transpose() * current_ned_m_s;
   return nu_c;
 }
 
+}  // namespace
+
+Vector6 BlueRov2Heavy::bodyCurrent(const Vector6& eta, const Vector3& current_ned_m_s) const {
+  return bodyCurrentFrom(core::rotationZyx(eta[core::kRoll], eta[core::kPitch], eta[core::kYaw]),
+                         current_ned_m_s);
+}
+
 Vector6 BlueRov2Heavy::nuDot(const Vector6& eta, const Vector6& nu, const Vector6& tau,
                              const Vector3& current_ned_m_s) const {
-  const Vector6 nu_c = bodyCurrent(eta, current_ned_m_s);
+  const core::EulerTrig trig = core::eulerTrig(eta);
+  return nuDot(nu, tau, current_ned_m_s, trig, core::rotationZyx(trig));
+}
+
+Vector6 BlueRov2Heavy::nuDot(const Vector6& nu, const Vector6& tau, const Vector3& current_ned_m_s,
+                             const core::EulerTrig& trig, const Matrix3& r) const {
+  const Vector6 nu_c = bodyCurrentFrom(r, current_ned_m_s);
   const Vector6 nu_r = nu - nu_c;
   // Constant, irrotational NED current seen from the rotating body: v̇_c^b = −ω × v_c^b.
   const Vector3 omega = nu.tail<3>();
@@ -109,13 +133,24 @@ Vector6 BlueRov2Heavy::nuDot(const Vector6& eta, const Vector6& nu, const Vector
   Vector6 nu_c_dot = Vector6::Zero();
   nu_c_dot.head<3>() = -omega.cross(current_body);
 
-  const Vector6 hydro = coriolis(nu_r) * nu_r + damping(nu_r) * nu_r + restoring(eta);
+  const Vector6 hydro = coriolis(nu_r) * nu_r + damping(nu_r) * nu_r + restoring(trig);
   const Vector6 forcing = tau - hydro;
   return nu_c_dot + mass_inverse_ * forcing;
 }
 
 Vector6 BlueRov2Heavy::etaDot(const Vector6& eta, const Vector6& nu) const {
   return core::etaDot(eta, nu);
+}
+
+State12 BlueRov2Heavy::derivative(const State12& x, const Vector6& tau,
+                                  const Vector3& current_ned_m_s) const {
+  const Vector6 eta = x.head<6>();
+  const Vector6 nu = x.tail<6>();
+  const core::EulerTrig trig = core::eulerTrig(eta);
+  State12 xdot;
+  xdot.head<6>() = core::etaDot(trig, nu);
+  xdot.tail<6>() = nuDot(nu, tau, current_ned_m_s, trig, core::rotationZyx(trig));
+  return xdot;
 }
 
 }  // namespace auv::sim

@@ -16,8 +16,10 @@
 // τ is the control wrench at CO [X Y Z (N), K M N (N m)].
 #pragma once
 
+#include "core/Kinematics.hpp"
 #include "core/Types.hpp"
 #include "sim_host/plant/BlueRov2HeavyParams.hpp"
+#include "sim_host/plant/PlantState.hpp"
 
 namespace auv::sim {
 
@@ -63,7 +65,17 @@ class BlueRov2Heavy {
   /// η̇ = J(η) ν (core::jacobian; T_zyx guarded at θ = ±90°).
   [[nodiscard]] Vector6 etaDot(const Vector6& eta, const Vector6& nu) const;
 
+  /// [η̇; ν̇] for x = [η; ν]: the same bits as etaDot and nuDot, with the attitude's sines and cosines
+  /// evaluated once for J(η), the body current and the restoring forces. O(1), no allocation.
+  [[nodiscard]] State12 derivative(const State12& x, const Vector6& tau,
+                                   const Vector3& current_ned_m_s) const;
+
  private:
+  [[nodiscard]] Vector6 restoring(const core::EulerTrig& trig) const;
+  /// nuDot for the pose whose sines and cosines are `trig` and whose rotation is r = R(Θ).
+  [[nodiscard]] Vector6 nuDot(const Vector6& nu, const Vector6& tau, const Vector3& current_ned_m_s,
+                              const core::EulerTrig& trig, const Matrix3& r) const;
+
   BlueRov2HeavyParams params_;
   Matrix6 mass_;
   Matrix6 mass_inverse_;

@@ -117,7 +117,16 @@ NpsAuvHull::BodyCurrent NpsAuvHull::bodyCurrent(const NpsCurrent& current, Scala
 }
 
 NpsAuvHull::Terms NpsAuvHull::terms(const Vector6& nu_r, Scalar roll_rad, Scalar pitch_rad) const {
-  return Terms{hydrodynamic(nu_r), crossflow(nu_r), hydrostatic(roll_rad, pitch_rad)};
+  core::EulerTrig trig;  // yaw is not used
+  trig.sth = std::sin(pitch_rad);
+  trig.cth = std::cos(pitch_rad);
+  trig.sphi = std::sin(roll_rad);
+  trig.cphi = std::cos(roll_rad);
+  return terms(nu_r, trig);
+}
+
+NpsAuvHull::Terms NpsAuvHull::terms(const Vector6& nu_r, const core::EulerTrig& trig) const {
+  return Terms{hydrodynamic(nu_r), crossflow(nu_r), hydrostatic(trig)};
 }
 
 Vector6 NpsAuvHull::hydrodynamic(const Vector6& nu_r) const {
@@ -240,14 +249,14 @@ Vector6 NpsAuvHull::crossflow(const Vector6& nu_r) const {
   return out;
 }
 
-Vector6 NpsAuvHull::hydrostatic(Scalar roll_rad, Scalar pitch_rad) const {
+Vector6 NpsAuvHull::hydrostatic(const core::EulerTrig& trig) const {
   // −gvect(W, B, θ, φ, r_bg, r_bb) (MSS gvect.m, Fossen 2021 eq. 4.6).
   const Scalar W = props_.weight_n;
   const Scalar B = props_.buoyancy_n;
-  const Scalar sth = std::sin(pitch_rad);
-  const Scalar cth = std::cos(pitch_rad);
-  const Scalar sphi = std::sin(roll_rad);
-  const Scalar cphi = std::cos(roll_rad);
+  const Scalar sth = trig.sth;
+  const Scalar cth = trig.cth;
+  const Scalar sphi = trig.sphi;
+  const Scalar cphi = trig.cphi;
   const Scalar wx = props_.xg_m * W - np::kXb_m * B;  // [N m]
   const Scalar wy = props_.yg_m * W - np::kYb_m * B;  // [N m]
   const Scalar wz = props_.zg_m * W - np::kZb_m * B;  // [N m] zG·W = 3257.4 nominal

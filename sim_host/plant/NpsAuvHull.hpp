@@ -4,6 +4,7 @@
 // Control forces (fins/propeller, or an external wrench) are added by NpsAuv / NpsAuvWrench.
 #pragma once
 
+#include "core/Kinematics.hpp"
 #include "core/Types.hpp"
 #include "sim_host/plant/NpsAuvTypes.hpp"
 #include "sim_host/plant/PlantMismatch.hpp"
@@ -63,6 +64,9 @@ class NpsAuvHull {
   /// Hull terms for relative linear velocity and absolute angular rate nu_r = [u_r v_r w_r p q r]
   /// ([m/s], [rad/s]) and roll/pitch [rad]. O(1) (11 cross-flow stations).
   [[nodiscard]] Terms terms(const Vector6& nu_r, Scalar roll_rad, Scalar pitch_rad) const;
+  /// The same with roll and pitch given by their sines and cosines (the yaw entries are not used): the
+  /// plant's RK4 stage evaluates them once for these terms and for η̇ = J(η)ν. O(1).
+  [[nodiscard]] Terms terms(const Vector6& nu_r, const core::EulerTrig& trig) const;
 
   /// Current in BODY: u_c = Vc cos(βVc − ψ), v_c = Vc sin(βVc − ψ), w_c as given; and Dnu_c for rate r.
   [[nodiscard]] static BodyCurrent bodyCurrent(const NpsCurrent& current, Scalar yaw_rad,
@@ -74,7 +78,7 @@ class NpsAuvHull {
  private:
   [[nodiscard]] Vector6 hydrodynamic(const Vector6& nu_r) const;
   [[nodiscard]] Vector6 crossflow(const Vector6& nu_r) const;
-  [[nodiscard]] Vector6 hydrostatic(Scalar roll_rad, Scalar pitch_rad) const;
+  [[nodiscard]] Vector6 hydrostatic(const core::EulerTrig& trig) const;
 
   NpsAuvConfig config_;
   Scaling scaling_;

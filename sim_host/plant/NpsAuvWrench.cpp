@@ -18,10 +18,20 @@ Scalar NpsAuvWrench::surgeResistance(Scalar u_r_mps) const {
 
 Vector6 NpsAuvWrench::nuDot(const Vector6& eta, const Vector6& nu, const Vector6& tau,
                             const NpsCurrent& current) const {
+  core::EulerTrig trig;  // yaw is not used
+  trig.sth = std::sin(eta[core::kPitch]);
+  trig.cth = std::cos(eta[core::kPitch]);
+  trig.sphi = std::sin(eta[core::kRoll]);
+  trig.cphi = std::cos(eta[core::kRoll]);
+  return nuDot(eta, nu, tau, current, trig);
+}
+
+Vector6 NpsAuvWrench::nuDot(const Vector6& eta, const Vector6& nu, const Vector6& tau,
+                            const NpsCurrent& current, const core::EulerTrig& trig) const {
   const NpsAuvHull::BodyCurrent body_current = NpsAuvHull::bodyCurrent(current, eta[core::kYaw], nu[5]);
   Vector6 nu_r = nu;
   nu_r.head<3>() -= body_current.velocity_mps;
-  const NpsAuvHull::Terms hull = hull_.terms(nu_r, eta[core::kRoll], eta[core::kPitch]);
+  const NpsAuvHull::Terms hull = hull_.terms(nu_r, trig);
   Vector6 resistance = Vector6::Zero();
   resistance[0] = surgeResistance(nu_r[0]);
   const Vector6 force = tau + resistance + hull.hydrodynamic + hull.crossflow + hull.hydrostatic;
@@ -35,9 +45,10 @@ Vector6 NpsAuvWrench::etaDot(const Vector6& eta, const Vector6& nu) const {
 State12 NpsAuvWrench::derivative(const State12& x, const Vector6& tau, const NpsCurrent& current) const {
   const Vector6 eta = x.head<6>();
   const Vector6 nu = x.tail<6>();
+  const core::EulerTrig trig = core::eulerTrig(eta);
   State12 xdot;
-  xdot.head<6>() = etaDot(eta, nu);
-  xdot.tail<6>() = nuDot(eta, nu, tau, current);
+  xdot.head<6>() = core::etaDot(trig, nu);
+  xdot.tail<6>() = nuDot(eta, nu, tau, current, trig);
   return xdot;
 }
 

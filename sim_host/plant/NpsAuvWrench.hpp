@@ -15,11 +15,9 @@
 
 #include "sim_host/plant/NpsAuvHull.hpp"
 #include "sim_host/plant/NpsAuvTypes.hpp"
+#include "sim_host/plant/PlantState.hpp"
 
 namespace auv::sim {
-
-/// [η; ν] = [x y z φ θ ψ | u v w p q r] ([m], [rad], [m/s], [rad/s]).
-using State12 = Eigen::Matrix<Scalar, 12, 1>;
 
 class NpsAuvWrench {
  public:
@@ -38,7 +36,8 @@ class NpsAuvWrench {
   /// sign kept) so the Euler singularity at θ = ±90° gives large but finite rates instead of inf/NaN.
   [[nodiscard]] Vector6 etaDot(const Vector6& eta, const Vector6& nu) const;
 
-  /// Full state derivative for an integrator: [η̇; ν̇].
+  /// Full state derivative for an integrator: [η̇; ν̇], the same bits as etaDot and nuDot, with the
+  /// attitude's sines and cosines evaluated once for both (J(η) and the restoring forces).
   [[nodiscard]] State12 derivative(const State12& x, const Vector6& tau, const NpsCurrent& current) const;
 
   /// Surge resistance X_res(u_r) = −r2·Cd0·u_r·|u_r| [N].
@@ -50,6 +49,10 @@ class NpsAuvWrench {
   [[nodiscard]] const NpsAuvHull& hull() const { return hull_; }
 
  private:
+  /// nuDot with roll and pitch given by their sines and cosines.
+  [[nodiscard]] Vector6 nuDot(const Vector6& eta, const Vector6& nu, const Vector6& tau,
+                              const NpsCurrent& current, const core::EulerTrig& trig) const;
+
   NpsAuvHull hull_;
   Scalar resistance_coefficient_;
 };

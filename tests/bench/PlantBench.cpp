@@ -47,16 +47,12 @@ BENCHMARK(BM_BlueRov2NuDot);
 
 void BM_NpsAuvRk4Step1ms(benchmark::State& state) {
   const std::unique_ptr<PlantModel> plant = makeNpsAuvPlant(NpsVariant::kCorrected);
-  using State12 = Eigen::Matrix<double, 12, 1>;
   State12 x;
   x << etaSample(), nuSample();
   const core::Vector6 tau = (core::Vector6() << 100.0, 20.0, -50.0, 5.0, 10.0, -8.0).finished();
   const CurrentSample c{};
-  const auto f = [&](double, const State12& xs) -> State12 {
-    State12 dx;
-    dx << plant->etaDot(xs.head<6>(), xs.tail<6>()), plant->nuDot(xs.head<6>(), xs.tail<6>(), tau, c);
-    return dx;
-  };
+  // The stage as SimNode::advance evaluates it: [η̇; ν̇] in one call.
+  const auto f = [&](double, const State12& xs) -> State12 { return plant->derivative(xs, tau, c); };
   double t = 0.0;
   for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the loop variable of Google Benchmark
     x = rk4Step(f, t, x, 1e-3);

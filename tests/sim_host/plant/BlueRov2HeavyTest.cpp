@@ -9,7 +9,9 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include "core/Kinematics.hpp"
@@ -20,6 +22,18 @@ namespace auv::sim {
 namespace {
 
 using State12 = Eigen::Matrix<Scalar, 12, 1>;
+
+/// Every coefficient the same double, bit for bit (−0 ≠ +0, unlike ==).
+template <typename M>
+::testing::AssertionResult sameBits(const M& a, const M& b) {
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    if (std::bit_cast<std::uint64_t>(a.data()[i]) != std::bit_cast<std::uint64_t>(b.data()[i])) {
+      return ::testing::AssertionFailure()
+             << "coefficient " << i << ": " << a.data()[i] << " vs " << b.data()[i];
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
 
 Matrix3 skew(const Vector3& a) {
   Matrix3 s;
@@ -181,6 +195,24 @@ TEST(BlueRov2Heavy, NuDotIsAffineInTauWithSlopeInverseMass) {
     const Vector6 forced = rov.nuDot(eta, nu, tau, current);
     const Vector6 slope = rov.massMatrixInverse() * tau;
     EXPECT_LT((forced - base - slope).norm(), 1e-12 * (1.0 + slope.norm()));
+  }
+}
+
+TEST(BlueRov2Heavy, DerivativeIsEtaDotAndNuDotBitForBit) {
+  // derivative() evaluates the attitude's sines and cosines once for J(η), the body current and the
+  // restoring forces; the simulator integrates it, so it must give exactly the bits of the two calls.
+  const BlueRov2Heavy rov;
+  GaussianRng rng(7U);
+  const Vector3 current(0.2, -0.1, 0.05);
+  for (int trial = 0; trial < 8; ++trial) {
+    const Vector6 eta = randomVector(rng, 0.5);
+    const Vector6 nu = randomVector(rng, 0.3);
+    const Vector6 tau = randomVector(rng, 20.0);
+    State12 x;
+    x << eta, nu;
+    const State12 d = rov.derivative(x, tau, current);
+    EXPECT_TRUE(sameBits(Vector6(d.head<6>()), rov.etaDot(eta, nu)));
+    EXPECT_TRUE(sameBits(Vector6(d.tail<6>()), rov.nuDot(eta, nu, tau, current)));
   }
 }
 

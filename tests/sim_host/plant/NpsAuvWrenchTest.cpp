@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "core/Kinematics.hpp"
@@ -26,6 +28,18 @@ namespace np = npsauv;
   }
   return ::testing::AssertionFailure() << "max |a−b| = " << err << " > " << tol << "·" << scale
                                        << "\n a = " << a.transpose() << "\n b = " << b.transpose();
+}
+
+/// Every coefficient the same double, bit for bit (−0 ≠ +0, unlike ==).
+template <typename M>
+::testing::AssertionResult sameBits(const M& a, const M& b) {
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    if (std::bit_cast<std::uint64_t>(a.data()[i]) != std::bit_cast<std::uint64_t>(b.data()[i])) {
+      return ::testing::AssertionFailure()
+             << "coefficient " << i << ": " << a.data()[i] << " vs " << b.data()[i];
+    }
+  }
+  return ::testing::AssertionSuccess();
 }
 
 Vector6 vec(double a, double b, double c, double d, double e, double f) {
@@ -72,6 +86,23 @@ TEST_P(NpsAuvWrenchVariants, NuDotIsAffineInTauWithSlopeMinv) {
   const Vector6 nu_dot_des = vec(0.05, -0.01, 0.02, 0.003, -0.004, 0.01);
   const Vector6 tau_ct = plant.massMatrix() * (nu_dot_des - a0);
   EXPECT_TRUE(allNear(plant.nuDot(eta, nu, tau_ct, current), nu_dot_des, 1e-10));
+}
+
+TEST_P(NpsAuvWrenchVariants, DerivativeIsEtaDotAndNuDotBitForBit) {
+  // derivative() evaluates the attitude's sines and cosines once for J(η) and the restoring forces; the
+  // simulator integrates it, so it must give exactly the bits of the two separate calls.
+  const NpsAuvWrench plant(NpsAuvConfig{GetParam(), true});
+  const Vector6 tau = vec(150.0, -40.0, 80.0, 12.0, -300.0, 55.0);
+  const NpsCurrent current{0.3, -0.5, 0.02};
+  for (const double theta : {-0.2, 0.0, std::numbers::pi / 2.0}) {
+    const Vector6 eta = vec(1.0, 2.0, 20.0, 0.1, theta, 0.7);
+    const Vector6 nu = vec(1.3, 0.1, -0.05, 0.03, -0.04, 0.06);
+    State12 x;
+    x << eta, nu;
+    const State12 d = plant.derivative(x, tau, current);
+    EXPECT_TRUE(sameBits(Vector6(d.head<6>()), plant.etaDot(eta, nu)));
+    EXPECT_TRUE(sameBits(Vector6(d.tail<6>()), plant.nuDot(eta, nu, tau, current)));
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(BothVariants, NpsAuvWrenchVariants,
