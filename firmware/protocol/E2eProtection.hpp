@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 
 #include "hal/CanFrame.hpp"
 #include "protocol/Crc8J1850.hpp"
@@ -31,8 +32,9 @@ inline constexpr std::size_t kE2eHeaderBytes = 2U;  //!< CRC + counter byte; pay
   std::uint8_t reg = crc8J1850Init();
   reg = crc8J1850Update(reg, static_cast<std::uint8_t>(frame.id & 0xFFU));
   reg = crc8J1850Update(reg, static_cast<std::uint8_t>((frame.id >> 8U) & 0xFFU));
-  for (std::size_t i = kCounterByte; i < frame.len; ++i) {
-    reg = crc8J1850Update(reg, frame.data[i]);
+  if (frame.len > kCounterByte) {
+    reg = crc8J1850Update(
+        reg, std::span<const std::uint8_t>(frame.data.data() + kCounterByte, frame.len - kCounterByte));
   }
   return crc8J1850Finish(reg);
 }

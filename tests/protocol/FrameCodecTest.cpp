@@ -42,6 +42,33 @@ TEST(Crc8J1850, TableUpdateEqualsTheBitwiseDefinitionForEveryRegisterAndByte) {
   }
 }
 
+TEST(Crc8J1850, FourBytesAtOnceEqualTheByteUpdatesForEveryRegisterAndLength) {
+  std::mt19937 gen(11U);
+  std::uniform_int_distribution<int> byte(0, 255);
+  for (unsigned reg = 0; reg < 256U; ++reg) {
+    std::array<std::uint8_t, 4> b{};
+    for (std::uint8_t& x : b) {
+      x = static_cast<std::uint8_t>(byte(gen));
+    }
+    std::uint8_t expected = static_cast<std::uint8_t>(reg);
+    for (const std::uint8_t x : b) {
+      expected = crc8J1850UpdateBitwise(expected, x);
+    }
+    ASSERT_EQ(crc8J1850Update4(static_cast<std::uint8_t>(reg), b[0], b[1], b[2], b[3]), expected) << reg;
+  }
+  std::array<std::uint8_t, hal::kCanFdMaxData> data{};
+  for (std::uint8_t& x : data) {
+    x = static_cast<std::uint8_t>(byte(gen));
+  }
+  for (std::size_t len = 0; len <= data.size(); ++len) {
+    std::uint8_t expected = 0x5AU;
+    for (std::size_t i = 0; i < len; ++i) {
+      expected = crc8J1850UpdateBitwise(expected, data[i]);
+    }
+    ASSERT_EQ(crc8J1850Update(0x5AU, std::span<const std::uint8_t>(data.data(), len)), expected) << len;
+  }
+}
+
 TEST(E2e, CrcCoversDataIdAndEveryByteButTheCrc) {
   ThrusterCmdMsg m;
   m.command(2) = 0.5;
