@@ -85,6 +85,10 @@ Vector6 etaDot(const Vector6& eta, const Vector6& nu) {
 Scalar wrapAngle(Scalar angle_rad) {
   constexpr Scalar kPi = std::numbers::pi_v<Scalar>;
   constexpr Scalar kTwoPi = 2.0 * kPi;
+  // |angle| < π is its own remainder (the exact quotient by 2π is below one half): no libm call.
+  if (std::abs(angle_rad) < kPi) {
+    return angle_rad;
+  }
   // remainder() gives [−π, π]; fold −π onto +π so the range is (−π, π].
   Scalar wrapped = std::remainder(angle_rad, kTwoPi);
   if (wrapped <= -kPi) {

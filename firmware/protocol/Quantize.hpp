@@ -17,6 +17,20 @@ struct FixedPoint {
   std::int64_t raw_max;
 };
 
+/// std::llround(x) for finite |x| < 2^52 (half away from zero), inline instead of the libm call: the
+/// truncation t is exact, and so is x − t (x and t lie within a factor of two of each other, or t = 0).
+/// Every scaled value quantize() rounds lies far inside that range. O(1).
+[[nodiscard]] inline std::int64_t roundHalfAway(double x) {
+  auto t = static_cast<std::int64_t>(x);
+  const double frac = x - static_cast<double>(t);
+  if (frac >= 0.5) {
+    ++t;
+  } else if (frac <= -0.5) {
+    --t;
+  }
+  return t;
+}
+
 /// Quantise one finite value; clamps to [raw_min, raw_max] and sets `saturated` when it had to (the value
 /// lies half an LSB or more beyond a range end).
 /// Precondition: std::isfinite(value) (the encoders check first). O(1).
@@ -37,7 +51,7 @@ struct FixedPoint {
     saturated = true;
     return fp.raw_min;
   }
-  return static_cast<std::int64_t>(std::llround(scaled));
+  return roundHalfAway(scaled);
 }
 
 /// Physical value of a raw value. O(1).

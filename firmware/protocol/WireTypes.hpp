@@ -20,10 +20,14 @@ enum WireDof : int { kWireX = 0, kWireY = 1, kWireZ = 2, kWireRoll = 3, kWirePit
 
 /// The principal value of an angle in (−π, π] [rad]: what NavState carries for φ and ψ. The same
 /// operations as core::wrapAngle (remainder by 2π, −π folded onto +π), so both give the same bits
-/// (tests/app/WireTypesTest.cpp checks it).
+/// (tests/app/WireTypesTest.cpp checks it). |angle| < π is returned as it is without the libm call: the
+/// exact quotient by 2π is then below one half, so remainder() returns the angle itself.
 [[nodiscard]] inline double principalAngle(double angle_rad) {
   constexpr double kPi = std::numbers::pi_v<double>;
   constexpr double kTwoPi = 2.0 * kPi;
+  if (std::abs(angle_rad) < kPi) {
+    return angle_rad;
+  }
   double wrapped = std::remainder(angle_rad, kTwoPi);
   if (wrapped <= -kPi) {
     wrapped += kTwoPi;

@@ -8,7 +8,10 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
+#include <random>
+#include <vector>
 
 namespace auv::core {
 namespace {
@@ -104,6 +107,33 @@ TEST(KinematicsTest, WrapAngleRangeIsHalfOpen) {
   EXPECT_NEAR(wrapAngle(3.0 * kPi + 0.1), -kPi + 0.1, 1e-12);
   EXPECT_NEAR(wrapAngle(-0.1 - 4.0 * kPi), -0.1, 1e-12);
   EXPECT_NEAR(wrapAngle(kPi - 1e-3 - (-kPi + 1e-3)), -2e-3, 1e-12);  // error across ±π is short
+}
+
+TEST(KinematicsTest, WrapAngleGivesTheBitsOfRemainderAndFold) {
+  // Inside (−π, π) wrapAngle skips the libm call: the bits must still be those of remainder() and the fold.
+  const auto reference = [](Scalar a) {
+    Scalar w = std::remainder(a, 2.0 * kPi);
+    return w <= -kPi ? w + 2.0 * kPi : w;
+  };
+  std::vector<Scalar> angles{0.0,
+                             -0.0,
+                             kPi,
+                             -kPi,
+                             std::nextafter(kPi, 0.0),
+                             std::nextafter(-kPi, 0.0),
+                             1e-300,
+                             -1e-300,
+                             2.0 * kPi,
+                             1e6,
+                             std::numeric_limits<Scalar>::quiet_NaN()};
+  std::mt19937_64 rng(5U);
+  std::uniform_real_distribution<Scalar> wide(-10.0, 10.0);
+  for (int i = 0; i < 10000; ++i) {
+    angles.push_back(wide(rng));
+  }
+  for (const Scalar a : angles) {
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(wrapAngle(a)), std::bit_cast<std::uint64_t>(reference(a))) << a;
+  }
 }
 
 // e = ηd − η: roll and yaw take the short way round ±π; x, y, z and pitch are plain differences.

@@ -8,11 +8,13 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "protocol/AliveCounter.hpp"
 #include "protocol/BusSchedule.hpp"
 #include "protocol/Crc8J1850.hpp"
 #include "protocol/E2eProtection.hpp"
+#include "protocol/Quantize.hpp"
 #include "protocol/RxRejectSummary.hpp"
 
 namespace auv::protocol {
@@ -66,6 +68,35 @@ TEST(Crc8J1850, FourBytesAtOnceEqualTheByteUpdatesForEveryRegisterAndLength) {
       expected = crc8J1850UpdateBitwise(expected, data[i]);
     }
     ASSERT_EQ(crc8J1850Update(0x5AU, std::span<const std::uint8_t>(data.data(), len)), expected) << len;
+  }
+}
+
+TEST(Quantize, RoundHalfAwayIsLlroundBitForBit) {
+  std::vector<double> xs{0.0,
+                         -0.0,
+                         0.5,
+                         -0.5,
+                         1.5,
+                         -1.5,
+                         2.5,
+                         -2.5,
+                         0.49999999999999994,
+                         -0.49999999999999994,
+                         std::nextafter(0.5, 1.0),
+                         4503599627370495.5,
+                         -4503599627370495.5,
+                         2147483647.5,
+                         -2147483648.5,
+                         1e-300};
+  std::mt19937_64 gen(3U);
+  std::uniform_real_distribution<double> wide(-3e9, 3e9);
+  std::uniform_int_distribution<std::int64_t> halves(-1'000'000, 1'000'000);
+  for (int i = 0; i < 100000; ++i) {
+    xs.push_back(wide(gen));
+    xs.push_back(static_cast<double>(halves(gen)) + 0.5);
+  }
+  for (const double x : xs) {
+    ASSERT_EQ(roundHalfAway(x), std::llround(x)) << x;
   }
 }
 
