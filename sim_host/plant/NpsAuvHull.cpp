@@ -126,9 +126,15 @@ NpsAuvHull::Terms NpsAuvHull::terms(const Vector6& nu_r, Scalar roll_rad, Scalar
 }
 
 NpsAuvHull::Terms NpsAuvHull::terms(const Vector6& nu_r, const core::EulerTrig& trig) const {
-  return Terms{hydrodynamic(nu_r), crossflow(nu_r), hydrostatic(trig)};
+  // Nominal damping (factor 1) takes the forms in which kd is the constant 1: kd·X is X bit for bit, so
+  // the compiler folds those products instead of multiplying at every call (same results).
+  if (damping_scale_ == 1.0) {
+    return Terms{hydrodynamic<true>(nu_r), crossflow<true>(nu_r), hydrostatic(trig)};
+  }
+  return Terms{hydrodynamic<false>(nu_r), crossflow<false>(nu_r), hydrostatic(trig)};
 }
 
+template <bool kUnitDamping>
 Vector6 NpsAuvHull::hydrodynamic(const Vector6& nu_r) const {
   const Scalar u_r = nu_r[0];
   const Scalar v_r = nu_r[1];
@@ -154,7 +160,7 @@ Vector6 NpsAuvHull::hydrodynamic(const Vector6& nu_r) const {
   const Scalar Ixz = props_.ixz_kgm2;
   // Every hydrodynamic derivative below is scaled by the mismatch's damping factor kd (1 nominal: each
   // product unchanged bit for bit); the rigid-body terms (m, I, r_g) are not (docs/campaign.md §2).
-  const Scalar kd = damping_scale_;
+  const Scalar kd = kUnitDamping ? 1.0 : damping_scale_;
   const bool corrected = config_.variant == NpsVariant::kCorrected;
 
   const Scalar x_h =
@@ -206,6 +212,7 @@ Vector6 NpsAuvHull::hydrodynamic(const Vector6& nu_r) const {
   return out;
 }
 
+template <bool kUnitDamping>
 Vector6 NpsAuvHull::crossflow(const Vector6& nu_r) const {
   const Scalar v_r = nu_r[1];
   const Scalar w_r = nu_r[2];
@@ -216,6 +223,7 @@ Vector6 NpsAuvHull::crossflow(const Vector6& nu_r) const {
   const Scalar x_first = -L / 2.0;                                   // [m]
   const Scalar x_last = L / 2.0;                                     // [m]
   const bool consistent_pitch = config_.variant == NpsVariant::kCorrected && config_.fix_crossflow_pitch;
+  const Scalar kd = kUnitDamping ? 1.0 : damping_scale_;  // the mismatch's damping factor (terms())
 
   Scalar cy = 0.0;
   Scalar cz = 0.0;
@@ -230,8 +238,8 @@ Vector6 NpsAuvHull::crossflow(const Vector6& nu_r) const {
       x_l = x_last;
     }
     const Scalar ucf = std::sqrt(sq(v_r + x_l * r) + sq(w_r - x_l * q)) + np::kEpsDrag;
-    const Scalar drag = damping_scale_ * np::kCdy * np::kHx_m * sq(v_r + x_l * r) +
-                        damping_scale_ * np::kCdz * np::kBx_m * sq(w_r - x_l * q);
+    const Scalar drag =
+        kd * np::kCdy * np::kHx_m * sq(v_r + x_l * r) + kd * np::kCdz * np::kBx_m * sq(w_r - x_l * q);
     cy = cy + dxL * drag * (v_r + x_l * r) / ucf;
     cz = cz + dxL * drag * (w_r - x_l * q) / ucf;
     if (consistent_pitch) {

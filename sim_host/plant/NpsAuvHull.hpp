@@ -76,7 +76,10 @@ class NpsAuvHull {
   [[nodiscard]] static Scalar matlabSign(Scalar x);
 
  private:
+  /// kUnitDamping: damping_scale_ is 1 (nominal), taken as the constant 1.
+  template <bool kUnitDamping>
   [[nodiscard]] Vector6 hydrodynamic(const Vector6& nu_r) const;
+  template <bool kUnitDamping>
   [[nodiscard]] Vector6 crossflow(const Vector6& nu_r) const;
   [[nodiscard]] Vector6 hydrostatic(const core::EulerTrig& trig) const;
 
