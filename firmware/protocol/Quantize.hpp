@@ -19,16 +19,12 @@ struct FixedPoint {
 
 /// std::llround(x) for finite |x| < 2^52 (half away from zero), inline instead of the libm call: the
 /// truncation t is exact, and so is x − t (x and t lie within a factor of two of each other, or t = 0).
-/// Every scaled value quantize() rounds lies far inside that range. O(1).
+/// Every scaled value quantize() rounds lies far inside that range. Without branches: the fraction of a
+/// measured value is noise, and a branch on it is mispredicted half the time. O(1).
 [[nodiscard]] inline std::int64_t roundHalfAway(double x) {
-  auto t = static_cast<std::int64_t>(x);
+  const auto t = static_cast<std::int64_t>(x);
   const double frac = x - static_cast<double>(t);
-  if (frac >= 0.5) {
-    ++t;
-  } else if (frac <= -0.5) {
-    --t;
-  }
-  return t;
+  return t + static_cast<std::int64_t>(frac >= 0.5) - static_cast<std::int64_t>(frac <= -0.5);
 }
 
 /// Quantise one finite value; clamps to [raw_min, raw_max] and sets `saturated` when it had to (the value
