@@ -5,13 +5,30 @@
 
 #include <Eigen/Geometry>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numbers>
+#include <random>
+#include <vector>
 
 namespace auv::core {
 namespace {
 
 constexpr Scalar kPi = std::numbers::pi_v<Scalar>;
+
+/// Every coefficient the same double, bit for bit (−0 ≠ +0, unlike ==).
+template <typename M>
+::testing::AssertionResult sameBits(const M& a, const M& b) {
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    if (std::bit_cast<std::uint64_t>(a.data()[i]) != std::bit_cast<std::uint64_t>(b.data()[i])) {
+      return ::testing::AssertionFailure()
+             << "coefficient " << i << ": " << a.data()[i] << " vs " << b.data()[i];
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
 
 TEST(KinematicsTest, RotationIsOrthonormalWithUnitDeterminant) {
   const Matrix3 r = rotationZyx(0.3, -0.4, 2.5);
@@ -63,6 +80,22 @@ TEST(KinematicsTest, EtaDotEqualsJacobianTimesNu) {
   EXPECT_LT((etaDot(eta, nu) - expected).norm(), 1e-15 * (1.0 + expected.norm()));
 }
 
+TEST(KinematicsTest, EulerTrigFormsGiveTheBitsOfTheAngleForms) {
+  // The simulator evaluates sin and cos once per pose and shares them (EulerTrig): same bits required.
+  for (const Scalar theta : {-0.7, 0.0, kPi / 2.0}) {
+    Vector6 eta;
+    eta << 1.0, -2.0, 3.0, 0.3, theta, 2.9;
+    Vector6 nu;
+    nu << 0.5, -0.2, 0.1, 0.03, -0.02, 0.07;
+    const EulerTrig trig = eulerTrig(eta);
+    EXPECT_EQ(trig.sth, std::sin(theta));
+    EXPECT_EQ(trig.cth, std::cos(theta));
+    EXPECT_TRUE(sameBits(rotationZyx(trig), rotationZyx(eta[kRoll], eta[kPitch], eta[kYaw])));
+    EXPECT_TRUE(sameBits(eulerRateTransform(trig), eulerRateTransform(eta[kRoll], eta[kPitch])));
+    EXPECT_TRUE(sameBits(etaDot(trig, nu), etaDot(eta, nu)));
+  }
+}
+
 TEST(KinematicsTest, EulerRateTransformStaysFiniteAtPitchSingularity) {
   const Matrix3 t = eulerRateTransform(0.1, kPi / 2.0);
   EXPECT_TRUE(t.allFinite());
@@ -74,6 +107,33 @@ TEST(KinematicsTest, WrapAngleRangeIsHalfOpen) {
   EXPECT_NEAR(wrapAngle(3.0 * kPi + 0.1), -kPi + 0.1, 1e-12);
   EXPECT_NEAR(wrapAngle(-0.1 - 4.0 * kPi), -0.1, 1e-12);
   EXPECT_NEAR(wrapAngle(kPi - 1e-3 - (-kPi + 1e-3)), -2e-3, 1e-12);  // error across ±π is short
+}
+
+TEST(KinematicsTest, WrapAngleGivesTheBitsOfRemainderAndFold) {
+  // Inside (−π, π) wrapAngle skips the libm call: the bits must still be those of remainder() and the fold.
+  const auto reference = [](Scalar a) {
+    Scalar w = std::remainder(a, 2.0 * kPi);
+    return w <= -kPi ? w + 2.0 * kPi : w;
+  };
+  std::vector<Scalar> angles{0.0,
+                             -0.0,
+                             kPi,
+                             -kPi,
+                             std::nextafter(kPi, 0.0),
+                             std::nextafter(-kPi, 0.0),
+                             1e-300,
+                             -1e-300,
+                             2.0 * kPi,
+                             1e6,
+                             std::numeric_limits<Scalar>::quiet_NaN()};
+  std::mt19937_64 rng(5U);
+  std::uniform_real_distribution<Scalar> wide(-10.0, 10.0);
+  for (int i = 0; i < 10000; ++i) {
+    angles.push_back(wide(rng));
+  }
+  for (const Scalar a : angles) {
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(wrapAngle(a)), std::bit_cast<std::uint64_t>(reference(a))) << a;
+  }
 }
 
 // e = ηd − η: roll and yaw take the short way round ±π; x, y, z and pitch are plain differences.

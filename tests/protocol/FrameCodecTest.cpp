@@ -8,11 +8,13 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "protocol/AliveCounter.hpp"
 #include "protocol/BusSchedule.hpp"
 #include "protocol/Crc8J1850.hpp"
 #include "protocol/E2eProtection.hpp"
+#include "protocol/Quantize.hpp"
 #include "protocol/RxRejectSummary.hpp"
 
 namespace auv::protocol {
@@ -39,6 +41,62 @@ TEST(Crc8J1850, TableUpdateEqualsTheBitwiseDefinitionForEveryRegisterAndByte) {
       const auto b = static_cast<std::uint8_t>(byte);
       ASSERT_EQ(crc8J1850Update(r, b), crc8J1850UpdateBitwise(r, b)) << reg << " " << byte;
     }
+  }
+}
+
+TEST(Crc8J1850, FourBytesAtOnceEqualTheByteUpdatesForEveryRegisterAndLength) {
+  std::mt19937 gen(11U);
+  std::uniform_int_distribution<int> byte(0, 255);
+  for (unsigned reg = 0; reg < 256U; ++reg) {
+    std::array<std::uint8_t, 4> b{};
+    for (std::uint8_t& x : b) {
+      x = static_cast<std::uint8_t>(byte(gen));
+    }
+    std::uint8_t expected = static_cast<std::uint8_t>(reg);
+    for (const std::uint8_t x : b) {
+      expected = crc8J1850UpdateBitwise(expected, x);
+    }
+    ASSERT_EQ(crc8J1850Update4(static_cast<std::uint8_t>(reg), b[0], b[1], b[2], b[3]), expected) << reg;
+  }
+  std::array<std::uint8_t, hal::kCanFdMaxData> data{};
+  for (std::uint8_t& x : data) {
+    x = static_cast<std::uint8_t>(byte(gen));
+  }
+  for (std::size_t len = 0; len <= data.size(); ++len) {
+    std::uint8_t expected = 0x5AU;
+    for (std::size_t i = 0; i < len; ++i) {
+      expected = crc8J1850UpdateBitwise(expected, data[i]);
+    }
+    ASSERT_EQ(crc8J1850Update(0x5AU, std::span<const std::uint8_t>(data.data(), len)), expected) << len;
+  }
+}
+
+TEST(Quantize, RoundHalfAwayIsLlroundBitForBit) {
+  std::vector<double> xs{0.0,
+                         -0.0,
+                         0.5,
+                         -0.5,
+                         1.5,
+                         -1.5,
+                         2.5,
+                         -2.5,
+                         0.49999999999999994,
+                         -0.49999999999999994,
+                         std::nextafter(0.5, 1.0),
+                         4503599627370495.5,
+                         -4503599627370495.5,
+                         2147483647.5,
+                         -2147483648.5,
+                         1e-300};
+  std::mt19937_64 gen(3U);
+  std::uniform_real_distribution<double> wide(-3e9, 3e9);
+  std::uniform_int_distribution<std::int64_t> halves(-1'000'000, 1'000'000);
+  for (int i = 0; i < 100000; ++i) {
+    xs.push_back(wide(gen));
+    xs.push_back(static_cast<double>(halves(gen)) + 0.5);
+  }
+  for (const double x : xs) {
+    ASSERT_EQ(roundHalfAway(x), std::llround(x)) << x;
   }
 }
 
