@@ -10,7 +10,8 @@
 //     precomputed at init and whenever the enabled set changes. τ_r = B f_u (= τ when τ is in the range of
 //     B). f_u inside the box → done (exact, the weighted minimum-norm optimum).
 //  2. Redistributed pseudo-inverse (Redistribution.hpp, ≤ max_redistribution_iterations ≤ kMaxThrusters
-//     passes). Result clamped to the box. If it meets τ_r (scaled residual ≤ 1e-9·max(1, ‖Sτ‖)) → done
+//     passes; RedistributionCache keeps each free set's factorisation between ticks, same bits). Result
+//     clamped to the box. If it meets τ_r (scaled residual ≤ 1e-9·max(1, ‖Sτ‖)) → done
 //     (exact), without the LP below.
 //  3. Exact maximal direction-preserving scaling (DirectionPreservingScaling.hpp: the LP vertex search's
 //     answer, found by a dual simplex warm-started from the previous tick's optimal basis and certified, the
@@ -92,6 +93,7 @@ void ControlAllocator::rebuild() {
   rank_ = weightedPseudoInverse(b_, inv_sqrt_w_, enabled_, pinv_);
   nullity_ = weightedNullBasis(b_, inv_sqrt_w_, enabled_, pinv_, null_basis_);
   scaling_warm_.basis = {-1, -1, -1};  // another LP: the next scaling starts from its default basis
+  rpi_cache_.clear();                  // B or the weights may have changed (init), or the enabled set
 }
 
 void ControlAllocator::setThrusterEnabled(int index, bool enabled) {
@@ -193,7 +195,8 @@ AllocationResult ControlAllocator::allocate(const Vector6& tau_body) {
     } else {
       res.saturated = true;
       const Vector6 tau_r = b_ * f_u;
-      const ThrusterVector f_rpi = redistribute(b_, inv_sqrt_w_, enabled_, iterations_, tau_r, f_u, lo, hi);
+      const ThrusterVector f_rpi =
+          rpi_cache_.redistribute(b_, inv_sqrt_w_, enabled_, iterations_, tau_r, f_u, lo, hi);
       if (residual(tau_r, f_rpi) <= tol) {
         f = f_rpi;  // met τ_r exactly: the vertex search is skipped
         res.method = AllocationMethod::kRedistributed;

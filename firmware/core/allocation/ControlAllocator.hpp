@@ -11,6 +11,7 @@
 #include "core/allocation/AllocationResult.hpp"
 #include "core/allocation/AllocationTypes.hpp"
 #include "core/allocation/DirectionPreservingScaling.hpp"
+#include "core/allocation/RedistributionCache.hpp"
 #include "core/allocation/ThrusterEffectiveness.hpp"
 #include "core/allocation/ThrusterParams.hpp"
 
@@ -75,6 +76,7 @@ class ControlAllocator {
   ThrusterVector prev_n_ = ThrusterVector::Zero();  //!< rate-limit memory [N]
   ThrusterMask enabled_ = 0U;
   ScalingWarmStart scaling_warm_{};  //!< optimal LP basis of the last scaling (speed only, not the result)
+  RedistributionCache rpi_cache_{};  //!< free-set factorisations of the redistribution (speed only)
   int nullity_ = 0;
   int rank_ = 0;
   int iterations_ = 0;
