@@ -178,6 +178,13 @@ AllocationResult ControlAllocator::allocate(const Vector6& tau_body) {
   ThrusterVector hi;
   thrustBounds(lo, hi);
   ThrusterVector f = ThrusterVector::Zero();
+  // The chosen candidate's B·f, direction error and residual, when the choice below computed them: every
+  // candidate is already inside the box, so the final clamp leaves f's bits alone and recomputing them
+  // would give the same values.
+  bool chosen_known = false;
+  Vector6 chosen_w = Vector6::Zero();
+  Scalar chosen_err = 0.0;
+  Scalar chosen_res = 0.0;
   const bool tau_finite = tau_body.allFinite();
   const Vector6 tau = tau_finite ? tau_body : Vector6::Zero();
   if (enabled_ == 0U) {
@@ -222,13 +229,18 @@ AllocationResult ControlAllocator::allocate(const Vector6& tau_body) {
             best_res = rs;
             f = fc;
             res.method = kCandMethod[static_cast<std::size_t>(c)];
+            chosen_w = w;
           }
         }
+        chosen_known = true;
+        chosen_err = best_err;
+        chosen_res = best_res;
       }
       f = clampToBox(f, lo, hi);  // no limit is ever exceeded, whatever path produced f
     }
-    res.achieved = b_ * f;
-    if (scaledWrenchNorm(res.achieved - tau, length_m_) > tol) {  // = residual(tau, f)
+    res.achieved = chosen_known ? chosen_w : Vector6(b_ * f);
+    const Scalar res_norm = chosen_known ? chosen_res : scaledWrenchNorm(res.achieved - tau, length_m_);
+    if (res_norm > tol) {  // = residual(tau, f)
       res.faults |= kFaultAllocationInfeasible;
     }
   }
@@ -241,7 +253,7 @@ AllocationResult ControlAllocator::allocate(const Vector6& tau_body) {
   if (!tau_finite || enabled_ == 0U) {
     res.achieved = b_ * f;
   }
-  res.direction_error_rad = wrenchDirectionErrorRad(tau, res.achieved, length_m_);
+  res.direction_error_rad = chosen_known ? chosen_err : wrenchDirectionErrorRad(tau, res.achieved, length_m_);
   return res;
 }
 
