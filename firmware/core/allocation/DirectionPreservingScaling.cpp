@@ -26,10 +26,10 @@
 //     arithmetic: bit-identical. Otherwise (or when 1 or 2 fail: infeasible box, singular basis, an
 //     unbounded face, |R| > 14) the full E runs.
 //
-// Cost and bound: typically 0–3 pivots of ≤ 18 row tests each, one certificate (≤ 18 row tests for a
-// vertex or a segment, ≤ 18·18 2-D clips for a polygon) and ≤ C(|R|, 3) subsets, |R| ≤ 14 (usually 3–5),
-// instead of 816 Cramer solves; the full enumeration remains the bounded worst case. All loops have fixed
-// bounds; no heap; plain scalar arithmetic in a fixed order.
+// Cost and bound: 0 to a few pivots (≤ 816 by Bland's rule) of ≤ 18 row tests each, one certificate (≤ 18 row
+// tests for a vertex or a segment, ≤ 18·18 2-D clips for a polygon) and ≤ C(|R|, 3) subsets, |R| ≤ 14
+// (usually 3–5), instead of 816 Cramer solves; the full enumeration remains the bounded worst case. All loops
+// have fixed bounds; no heap; plain scalar arithmetic in a fixed order.
 #include "core/allocation/DirectionPreservingScaling.hpp"
 
 #include <Eigen/Geometry>

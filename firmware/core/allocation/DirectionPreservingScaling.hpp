@@ -8,12 +8,14 @@
 // (docs/allocation.md §3).
 //
 // Cost and bound: the enumeration is computed without visiting every subset. A dual simplex with Bland's
-// rule (≤ C(18, 3) = 816 pivots, usually 0–3 when warm-started from the previous tick's optimal basis)
-// finds the optimum and its duals; a certificate built from them (DirectionPreservingScaling.cpp) names the
-// few rows R that any vertex near the optimum can use, and the enumeration runs over the subsets of R only,
-// which gives the same vertex, bit for bit, as the full enumeration. Where the certificate cannot be
-// given (degenerate or tied optimum with too many rows near it, an infeasible box, a singular basis) the
-// full enumeration runs (≤ 816 3×3 solves), so the result never depends on the path taken.
+// rule (≤ C(18, 3) = 816 pivots; warm-started from the previous tick's optimal basis it needs 0 to a few,
+// ≤ 6 measured on slowly varying sequences, ≤ 16 cold) finds the optimum and its duals; a certificate built
+// from them (DirectionPreservingScaling.cpp) names the few rows R that any vertex near the optimum can use,
+// and the enumeration runs over the subsets of R only, which gives the same vertex, bit for bit, as the
+// full enumeration. An infeasible box is proved so by a Farkas certificate. Where no certificate can be
+// given (more than 14 rows through the optimum, a box at the edge of feasibility, a singular basis) the
+// full enumeration runs (≤ 816 3×3 solves), so the result never depends on the path taken. About 5 000
+// instructions per saturated BlueROV2 Heavy tick instead of about 72 000 (docs/allocation.md §3.1).
 #pragma once
 
 #include <array>
