@@ -10,7 +10,8 @@
 //     precomputed at init and whenever the enabled set changes. τ_r = B f_u (= τ when τ is in the range of
 //     B). f_u inside the box → done (exact, the weighted minimum-norm optimum).
 //  2. Redistributed pseudo-inverse (Redistribution.hpp, ≤ max_redistribution_iterations ≤ kMaxThrusters
-//     passes). Result clamped to the box. If it meets τ_r (scaled residual ≤ 1e-9·max(1, ‖Sτ‖)) → done
+//     passes; RedistributionCache keeps each free set's factorisation between ticks, same bits). Result
+//     clamped to the box. If it meets τ_r (scaled residual ≤ 1e-9·max(1, ‖Sτ‖)) → done
 //     (exact), without the LP below.
 //  3. Exact maximal direction-preserving scaling (DirectionPreservingScaling.hpp: the LP vertex search's
 //     answer, found by a dual simplex warm-started from the previous tick's optimal basis and certified, the
@@ -92,6 +93,7 @@ void ControlAllocator::rebuild() {
   rank_ = weightedPseudoInverse(b_, inv_sqrt_w_, enabled_, pinv_);
   nullity_ = weightedNullBasis(b_, inv_sqrt_w_, enabled_, pinv_, null_basis_);
   scaling_warm_.basis = {-1, -1, -1};  // another LP: the next scaling starts from its default basis
+  rpi_cache_.clear();                  // B or the weights may have changed (init), or the enabled set
 }
 
 void ControlAllocator::setThrusterEnabled(int index, bool enabled) {
@@ -176,6 +178,13 @@ AllocationResult ControlAllocator::allocate(const Vector6& tau_body) {
   ThrusterVector hi;
   thrustBounds(lo, hi);
   ThrusterVector f = ThrusterVector::Zero();
+  // The chosen candidate's B·f, direction error and residual, when the choice below computed them: every
+  // candidate is already inside the box, so the final clamp leaves f's bits alone and recomputing them
+  // would give the same values.
+  bool chosen_known = false;
+  Vector6 chosen_w = Vector6::Zero();
+  Scalar chosen_err = 0.0;
+  Scalar chosen_res = 0.0;
   const bool tau_finite = tau_body.allFinite();
   const Vector6 tau = tau_finite ? tau_body : Vector6::Zero();
   if (enabled_ == 0U) {
@@ -193,7 +202,8 @@ AllocationResult ControlAllocator::allocate(const Vector6& tau_body) {
     } else {
       res.saturated = true;
       const Vector6 tau_r = b_ * f_u;
-      const ThrusterVector f_rpi = redistribute(b_, inv_sqrt_w_, enabled_, iterations_, tau_r, f_u, lo, hi);
+      const ThrusterVector f_rpi =
+          rpi_cache_.redistribute(b_, inv_sqrt_w_, enabled_, iterations_, tau_r, f_u, lo, hi);
       if (residual(tau_r, f_rpi) <= tol) {
         f = f_rpi;  // met τ_r exactly: the vertex search is skipped
         res.method = AllocationMethod::kRedistributed;
@@ -219,13 +229,18 @@ AllocationResult ControlAllocator::allocate(const Vector6& tau_body) {
             best_res = rs;
             f = fc;
             res.method = kCandMethod[static_cast<std::size_t>(c)];
+            chosen_w = w;
           }
         }
+        chosen_known = true;
+        chosen_err = best_err;
+        chosen_res = best_res;
       }
       f = clampToBox(f, lo, hi);  // no limit is ever exceeded, whatever path produced f
     }
-    res.achieved = b_ * f;
-    if (scaledWrenchNorm(res.achieved - tau, length_m_) > tol) {  // = residual(tau, f)
+    res.achieved = chosen_known ? chosen_w : Vector6(b_ * f);
+    const Scalar res_norm = chosen_known ? chosen_res : scaledWrenchNorm(res.achieved - tau, length_m_);
+    if (res_norm > tol) {  // = residual(tau, f)
       res.faults |= kFaultAllocationInfeasible;
     }
   }
@@ -238,7 +253,7 @@ AllocationResult ControlAllocator::allocate(const Vector6& tau_body) {
   if (!tau_finite || enabled_ == 0U) {
     res.achieved = b_ * f;
   }
-  res.direction_error_rad = wrenchDirectionErrorRad(tau, res.achieved, length_m_);
+  res.direction_error_rad = chosen_known ? chosen_err : wrenchDirectionErrorRad(tau, res.achieved, length_m_);
   return res;
 }
 
