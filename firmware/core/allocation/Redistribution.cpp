@@ -72,32 +72,9 @@ ThrusterVector weightedFreeSolve(const EffectivenessMatrix& b, const ThrusterVec
 ThrusterVector redistribute(const EffectivenessMatrix& b, const ThrusterVector& inv_sqrt_w,
                             ThrusterMask enabled, int iterations, const Vector6& tau,
                             const ThrusterVector& f_u, const ThrusterVector& lo, const ThrusterVector& hi) {
-  ThrusterVector f = f_u;
-  ThrusterVector fixed = ThrusterVector::Zero();
-  ThrusterMask free = enabled;
-  for (int it = 0; it < iterations; ++it) {
-    bool violated = false;
-    for (int i = 0; i < kMaxThrusters; ++i) {
-      if (!inMask(free, i)) {
-        continue;
-      }
-      if (f(i) > hi(i) || f(i) < lo(i)) {
-        fixed(i) = f(i) > hi(i) ? hi(i) : lo(i);
-        free &= ~(ThrusterMask{1U} << static_cast<unsigned>(i));
-        violated = true;
-      }
-    }
-    if (!violated) {
-      break;  // f = fixed entries + free solution, all inside the box
-    }
-    if (free == 0U) {
-      f = fixed;
-      break;
-    }
-    const Vector6 r = tau - b * fixed;
-    f = fixed + weightedFreeSolve(b, inv_sqrt_w, free, r);
-  }
-  return clampToBox(f, lo, hi);
+  return redistributeWith(b, enabled, iterations, tau, f_u, lo, hi, [&](ThrusterMask free, const Vector6& r) {
+    return weightedFreeSolve(b, inv_sqrt_w, free, r);
+  });
 }
 
 }  // namespace auv::core

@@ -39,4 +39,40 @@ inline constexpr Scalar kFastSolveMinInvCond = 1e-6;
                                           const ThrusterVector& f_u, const ThrusterVector& lo,
                                           const ThrusterVector& hi);
 
+/// The RPI passes of redistribute() with the free-set solve supplied: solve(free, r) must return
+/// weightedFreeSolve(b, ·, free, r) (redistribute() calls it; RedistributionCache serves it from its
+/// factorisations). One loop for both, so they cannot drift apart. Bounds as redistribute().
+template <typename FreeSolve>
+[[nodiscard]] ThrusterVector redistributeWith(const EffectivenessMatrix& b, ThrusterMask enabled,
+                                              int iterations, const Vector6& tau, const ThrusterVector& f_u,
+                                              const ThrusterVector& lo, const ThrusterVector& hi,
+                                              FreeSolve&& solve) {
+  ThrusterVector f = f_u;
+  ThrusterVector fixed = ThrusterVector::Zero();
+  ThrusterMask free = enabled;
+  for (int it = 0; it < iterations; ++it) {
+    bool violated = false;
+    for (int i = 0; i < kMaxThrusters; ++i) {
+      if (!inMask(free, i)) {
+        continue;
+      }
+      if (f(i) > hi(i) || f(i) < lo(i)) {
+        fixed(i) = f(i) > hi(i) ? hi(i) : lo(i);
+        free &= ~(ThrusterMask{1U} << static_cast<unsigned>(i));
+        violated = true;
+      }
+    }
+    if (!violated) {
+      break;  // f = fixed entries + free solution, all inside the box
+    }
+    if (free == 0U) {
+      f = fixed;
+      break;
+    }
+    const Vector6 r = tau - b * fixed;
+    f = fixed + solve(free, r);
+  }
+  return clampToBox(f, lo, hi);
+}
+
 }  // namespace auv::core

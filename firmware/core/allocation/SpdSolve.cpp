@@ -8,10 +8,10 @@ namespace auv::core {
 static_assert(kMaxThrusters != kDof, "the two explicit instantiations below must differ");
 
 template <int N>
-bool conditionedSpdSolve(const Eigen::Matrix<Scalar, N, N>& m, const Eigen::Matrix<Scalar, N, 1>& rhs,
-                         Scalar proper_trace, int pad, Scalar min_inv_cond, Eigen::Matrix<Scalar, N, 1>& x) {
+bool spdFactorise(const Eigen::Matrix<Scalar, N, N>& m, Scalar proper_trace, int pad, Scalar min_inv_cond,
+                  Eigen::Matrix<Scalar, N, N>& l) {
   // Cholesky, column by column: N columns × ≤ N rows × ≤ N terms.
-  Eigen::Matrix<Scalar, N, N> l = Eigen::Matrix<Scalar, N, N>::Zero();
+  l.setZero();
   for (int j = 0; j < N; ++j) {
     Scalar d = m(j, j);
     for (int k = 0; k < j; ++k) {
@@ -44,9 +44,12 @@ bool conditionedSpdSolve(const Eigen::Matrix<Scalar, N, N>& m, const Eigen::Matr
     inv_norm2 += col.squaredNorm();
   }
   inv_norm2 -= static_cast<Scalar>(pad);  // the decoupled unit pivots contribute exactly 1 each
-  if (!std::isfinite(inv_norm2) || !(inv_norm2 * proper_trace * min_inv_cond < 1.0)) {
-    return false;
-  }
+  return std::isfinite(inv_norm2) && inv_norm2 * proper_trace * min_inv_cond < 1.0;
+}
+
+template <int N>
+bool spdSolveFactorised(const Eigen::Matrix<Scalar, N, N>& l, const Eigen::Matrix<Scalar, N, 1>& rhs,
+                        Eigen::Matrix<Scalar, N, 1>& x) {
   Eigen::Matrix<Scalar, N, 1> z = rhs;  // L z = rhs, then Lᵀ x = z
   for (int i = 0; i < N; ++i) {
     for (int k = 0; k < i; ++k) {
@@ -64,6 +67,23 @@ bool conditionedSpdSolve(const Eigen::Matrix<Scalar, N, N>& m, const Eigen::Matr
   return x.allFinite();
 }
 
+template <int N>
+bool conditionedSpdSolve(const Eigen::Matrix<Scalar, N, N>& m, const Eigen::Matrix<Scalar, N, 1>& rhs,
+                         Scalar proper_trace, int pad, Scalar min_inv_cond, Eigen::Matrix<Scalar, N, 1>& x) {
+  Eigen::Matrix<Scalar, N, N> l;
+  return spdFactorise<N>(m, proper_trace, pad, min_inv_cond, l) && spdSolveFactorised<N>(l, rhs, x);
+}
+
+template bool spdFactorise<kDof>(const Eigen::Matrix<Scalar, kDof, kDof>&, Scalar, int, Scalar,
+                                 Eigen::Matrix<Scalar, kDof, kDof>&);
+template bool spdFactorise<kMaxThrusters>(const Eigen::Matrix<Scalar, kMaxThrusters, kMaxThrusters>&, Scalar,
+                                          int, Scalar, Eigen::Matrix<Scalar, kMaxThrusters, kMaxThrusters>&);
+template bool spdSolveFactorised<kDof>(const Eigen::Matrix<Scalar, kDof, kDof>&,
+                                       const Eigen::Matrix<Scalar, kDof, 1>&,
+                                       Eigen::Matrix<Scalar, kDof, 1>&);
+template bool spdSolveFactorised<kMaxThrusters>(const Eigen::Matrix<Scalar, kMaxThrusters, kMaxThrusters>&,
+                                                const Eigen::Matrix<Scalar, kMaxThrusters, 1>&,
+                                                Eigen::Matrix<Scalar, kMaxThrusters, 1>&);
 template bool conditionedSpdSolve<kDof>(const Eigen::Matrix<Scalar, kDof, kDof>&,
                                         const Eigen::Matrix<Scalar, kDof, 1>&, Scalar, int, Scalar,
                                         Eigen::Matrix<Scalar, kDof, 1>&);

@@ -23,6 +23,28 @@ template <int N>
                                        const Eigen::Matrix<Scalar, N, 1>& rhs, Scalar proper_trace, int pad,
                                        Scalar min_inv_cond, Eigen::Matrix<Scalar, N, 1>& x);
 
+/// conditionedSpdSolve in two halves, for a caller that keeps the factor (RedistributionCache): the
+/// Cholesky factor l of M and the conditioning test (true iff both pass), then the two triangular solves
+/// with l (false if x is not finite). conditionedSpdSolve is exactly spdFactorise && spdSolveFactorised.
+/// Loops: ≤ N³ and ≤ N² inner steps. No heap.
+template <int N>
+[[nodiscard]] bool spdFactorise(const Eigen::Matrix<Scalar, N, N>& m, Scalar proper_trace, int pad,
+                                Scalar min_inv_cond, Eigen::Matrix<Scalar, N, N>& l);
+template <int N>
+[[nodiscard]] bool spdSolveFactorised(const Eigen::Matrix<Scalar, N, N>& l,
+                                      const Eigen::Matrix<Scalar, N, 1>& rhs, Eigen::Matrix<Scalar, N, 1>& x);
+
+extern template bool spdFactorise<kDof>(const Eigen::Matrix<Scalar, kDof, kDof>&, Scalar, int, Scalar,
+                                        Eigen::Matrix<Scalar, kDof, kDof>&);
+extern template bool spdFactorise<kMaxThrusters>(const Eigen::Matrix<Scalar, kMaxThrusters, kMaxThrusters>&,
+                                                 Scalar, int, Scalar,
+                                                 Eigen::Matrix<Scalar, kMaxThrusters, kMaxThrusters>&);
+extern template bool spdSolveFactorised<kDof>(const Eigen::Matrix<Scalar, kDof, kDof>&,
+                                              const Eigen::Matrix<Scalar, kDof, 1>&,
+                                              Eigen::Matrix<Scalar, kDof, 1>&);
+extern template bool spdSolveFactorised<kMaxThrusters>(
+    const Eigen::Matrix<Scalar, kMaxThrusters, kMaxThrusters>&,
+    const Eigen::Matrix<Scalar, kMaxThrusters, 1>&, Eigen::Matrix<Scalar, kMaxThrusters, 1>&);
 extern template bool conditionedSpdSolve<kDof>(const Eigen::Matrix<Scalar, kDof, kDof>&,
                                                const Eigen::Matrix<Scalar, kDof, 1>&, Scalar, int, Scalar,
                                                Eigen::Matrix<Scalar, kDof, 1>&);
