@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include "core/Kinematics.hpp"
@@ -63,6 +64,24 @@ TEST(NnNormIdentityTest, HugeGainsWithZeroErrorUpdateToFiniteWeights) {
   EXPECT_TRUE(c.w().allFinite());
   EXPECT_TRUE(c.v().allFinite());
   EXPECT_NEAR(out.w_norm, c.w().norm(), 1e-12 * c.w().norm());
+}
+
+// The guard before the in-place update covers V̂ on its own: a hidden-layer rate so large that only the V̂
+// update overflows (‖x̄bᵀ‖ > 1e154 while Ŵ's update stays finite) is refused whole, both layers kept.
+TEST(NnNormIdentityTest, AnUpdateThatOverflowsOnlyVIsRefusedAndBothLayersKept) {
+  NnControllerParams p;
+  p.g_gain = 1e300;      // b = dt·g·σ′⊙(Ŵr) ≈ 1e296: x̄bᵀ is finite, its squared norm is not
+  p.init_w_range = 1.0;  // Ŵr ≠ 0, so b ≠ 0
+  NnController c;
+  c.init(p);
+  const NnWMatrix w_before = c.w();
+  const NnVMatrix v_before = c.v();
+  ReferenceSample ref;
+  ref.eta_d[kX] = 0.5;  // [m] r ≠ 0
+  const ControllerOutput out = c.step(ref, Measurement{});
+  EXPECT_EQ(out.faults, static_cast<std::uint32_t>(kFaultNonFiniteOutput));
+  EXPECT_TRUE(c.w() == w_before);
+  EXPECT_TRUE(c.v() == v_before);
 }
 
 }  // namespace
