@@ -13,22 +13,13 @@
 #include <random>
 #include <vector>
 
+#include "../support/SameBits.hpp"
 namespace auv::core {
 namespace {
 
 constexpr Scalar kPi = std::numbers::pi_v<Scalar>;
 
-/// Every coefficient the same double, bit for bit (−0 ≠ +0, unlike ==).
-template <typename M>
-::testing::AssertionResult sameBits(const M& a, const M& b) {
-  for (Eigen::Index i = 0; i < a.size(); ++i) {
-    if (std::bit_cast<std::uint64_t>(a.data()[i]) != std::bit_cast<std::uint64_t>(b.data()[i])) {
-      return ::testing::AssertionFailure()
-             << "coefficient " << i << ": " << a.data()[i] << " vs " << b.data()[i];
-    }
-  }
-  return ::testing::AssertionSuccess();
-}
+using auv::test::sameBits;
 
 TEST(KinematicsTest, RotationIsOrthonormalWithUnitDeterminant) {
   const Matrix3 r = rotationZyx(0.3, -0.4, 2.5);

@@ -42,8 +42,6 @@
 //   total    ≈ 15 300 flops per step. PD mode ≈ 250 flops + 6 sin/cos.
 #pragma once
 
-#include <array>
-#include <cstddef>
 #include <cstdint>
 
 #include "core/Measurement.hpp"

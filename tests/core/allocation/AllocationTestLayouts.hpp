@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <random>
 
 #include "core/allocation/ThrusterParams.hpp"
 
@@ -63,6 +64,18 @@ inline ThrusterLayout sixThrusterCube() {
     t.curve = ThrustCurveKind::kQuadratic;
     t.max_forward_thrust_n = 30.0;
     t.max_reverse_thrust_n = 20.0;
+  }
+  return l;
+}
+
+/// `l` with every thruster's position (x, y within ±0.3 m, z within ±0.2 m) and direction (a random unit
+/// vector) drawn from rng: the random 8-thruster geometries of the equivalence tests.
+inline ThrusterLayout randomGeometry(ThrusterLayout l, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 8; ++i) {
+    ThrusterParams& t = l.thrusters[static_cast<std::size_t>(i)];
+    t.position_m = Vector3(0.3 * u(rng), 0.3 * u(rng), 0.2 * u(rng));
+    t.direction = Vector3(u(rng), u(rng), u(rng)).normalized();
   }
   return l;
 }

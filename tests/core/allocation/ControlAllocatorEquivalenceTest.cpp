@@ -11,6 +11,7 @@
 #include <limits>
 #include <random>
 
+#include "../../support/SameBits.hpp"
 #include "AllocationTestLayouts.hpp"
 #include "ReferenceAllocator.hpp"
 #include "core/allocation/ControlAllocator.hpp"
@@ -18,10 +19,7 @@
 namespace auv::core {
 namespace {
 
-template <class M>
-bool sameBits(const M& a, const M& b) {
-  return std::memcmp(a.data(), b.data(), sizeof(Scalar) * static_cast<std::size_t>(a.size())) == 0;
-}
+using auv::test::sameBits;
 
 void expectSameResult(const AllocationResult& got, const AllocationResult& ref, int scenario, int tick) {
   ASSERT_TRUE(sameBits(got.thrust_n, ref.thrust_n)) << "scenario " << scenario << " tick " << tick << "\n"
@@ -37,14 +35,7 @@ void expectSameResult(const AllocationResult& got, const AllocationResult& ref, 
 }
 
 ThrusterLayout randomLayout(std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  ThrusterLayout l = test::quadraticHeavy();
-  for (int i = 0; i < 8; ++i) {
-    ThrusterParams& t = l.thrusters[static_cast<std::size_t>(i)];
-    t.position_m = Vector3(0.3 * u(rng), 0.3 * u(rng), 0.2 * u(rng));
-    t.direction = Vector3(u(rng), u(rng), u(rng)).normalized();
-  }
-  return l;
+  return test::randomGeometry(test::quadraticHeavy(), rng);
 }
 
 TEST(ControlAllocatorEquivalence, EveryResultIsTheFormerAllocatorsBitForBit) {

@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include <cstring>
 #include <random>
 
+#include "../../support/SameBits.hpp"
 #include "AllocationTestLayouts.hpp"
 #include "core/allocation/Redistribution.hpp"
 #include "core/allocation/WeightedPseudoInverse.hpp"
@@ -16,19 +16,10 @@
 namespace auv::core {
 namespace {
 
-bool sameBits(const ThrusterVector& a, const ThrusterVector& b) {
-  return std::memcmp(a.data(), b.data(), sizeof(Scalar) * kMaxThrusters) == 0;
-}
+using auv::test::sameBits;
 
 ThrusterLayout randomLayout(std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  ThrusterLayout l = test::blueRov2Heavy(ThrustCurveKind::kQuadratic);
-  for (int i = 0; i < 8; ++i) {
-    ThrusterParams& t = l.thrusters[static_cast<std::size_t>(i)];
-    t.position_m = Vector3(0.3 * u(rng), 0.3 * u(rng), 0.2 * u(rng));
-    t.direction = Vector3(u(rng), u(rng), u(rng)).normalized();
-  }
-  return l;
+  return test::randomGeometry(test::blueRov2Heavy(ThrustCurveKind::kQuadratic), rng);
 }
 
 TEST(RedistributionCache, FreeSolveIsWeightedFreeSolveOnEveryFreeSet) {

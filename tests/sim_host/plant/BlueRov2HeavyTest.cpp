@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "../../support/SameBits.hpp"
 #include "core/Kinematics.hpp"
 #include "sim_host/env/GaussianRng.hpp"
 #include "sim_host/plant/Rk4.hpp"
@@ -23,17 +24,7 @@ namespace {
 
 using State12 = Eigen::Matrix<Scalar, 12, 1>;
 
-/// Every coefficient the same double, bit for bit (−0 ≠ +0, unlike ==).
-template <typename M>
-::testing::AssertionResult sameBits(const M& a, const M& b) {
-  for (Eigen::Index i = 0; i < a.size(); ++i) {
-    if (std::bit_cast<std::uint64_t>(a.data()[i]) != std::bit_cast<std::uint64_t>(b.data()[i])) {
-      return ::testing::AssertionFailure()
-             << "coefficient " << i << ": " << a.data()[i] << " vs " << b.data()[i];
-    }
-  }
-  return ::testing::AssertionSuccess();
-}
+using auv::test::sameBits;
 
 Matrix3 skew(const Vector3& a) {
   Matrix3 s;

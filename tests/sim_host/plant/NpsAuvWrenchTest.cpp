@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <numbers>
 
+#include "../../support/SameBits.hpp"
 #include "core/Kinematics.hpp"
 #include "sim_host/plant/NpsAuv.hpp"
 #include "sim_host/plant/NpsAuvParameters.hpp"
@@ -30,17 +31,7 @@ namespace np = npsauv;
                                        << "\n a = " << a.transpose() << "\n b = " << b.transpose();
 }
 
-/// Every coefficient the same double, bit for bit (−0 ≠ +0, unlike ==).
-template <typename M>
-::testing::AssertionResult sameBits(const M& a, const M& b) {
-  for (Eigen::Index i = 0; i < a.size(); ++i) {
-    if (std::bit_cast<std::uint64_t>(a.data()[i]) != std::bit_cast<std::uint64_t>(b.data()[i])) {
-      return ::testing::AssertionFailure()
-             << "coefficient " << i << ": " << a.data()[i] << " vs " << b.data()[i];
-    }
-  }
-  return ::testing::AssertionSuccess();
-}
+using auv::test::sameBits;
 
 Vector6 vec(double a, double b, double c, double d, double e, double f) {
   Vector6 v;
